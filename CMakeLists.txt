@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(wbgrasp VERSION 0.1.0 DESCRIPTION "Imitation learning of whole-body grasps" LANGUAGES CXX)
+
+if(PROJECT_IS_TOP_LEVEL)
+  set(_wbgrasp_top ON)
+else()
+  set(_wbgrasp_top OFF)
+endif()
+option(WBGRASP_BUILD_TESTS "Build the doctest suite" ${_wbgrasp_top})
+option(WBGRASP_BUILD_EXAMPLES "Build the wbgrasp tool and the examples" ${_wbgrasp_top})
+option(WBGRASP_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
+option(WBGRASP_BUILD_SIMBODY "Build the Simbody adapter" ON)
+option(WBGRASP_INSTALL "Generate install rules" ${_wbgrasp_top})
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(_wbgrasp_top AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.70 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# ---- wbgrasp::core: header-only ---------------------------------------------------------------
+add_library(wbgrasp_core INTERFACE)
+add_library(wbgrasp::core ALIAS wbgrasp_core)
+set_target_properties(wbgrasp_core PROPERTIES EXPORT_NAME core)
+target_compile_features(wbgrasp_core INTERFACE cxx_std_20)
+target_include_directories(wbgrasp_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(wbgrasp_core INTERFACE Eigen3::Eigen Boost::headers NLopt::nlopt nlohmann_json::nlohmann_json)
+
+# ---- wbgrasp::simbody: the simulator adapter ---------------------------------------------------
+if(WBGRASP_BUILD_SIMBODY)
+  add_subdirectory(adapters/simbody)
+endif()
+
+if(WBGRASP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(WBGRASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(WBGRASP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# ---- install and package ---------------------------------------------------------------------
+if(WBGRASP_INSTALL)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS wbgrasp_core EXPORT wbgraspTargets)
+  set(_cfgdir ${CMAKE_INSTALL_LIBDIR}/cmake/wbgrasp)
+  install(EXPORT wbgraspTargets NAMESPACE wbgrasp:: DESTINATION ${_cfgdir})
+  configure_package_config_file(cmake/wbgraspConfig.cmake.in ${PROJECT_BINARY_DIR}/wbgraspConfig.cmake
+                                INSTALL_DESTINATION ${_cfgdir})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/wbgraspConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${PROJECT_BINARY_DIR}/wbgraspConfig.cmake ${PROJECT_BINARY_DIR}/wbgraspConfigVersion.cmake
+          DESTINATION ${_cfgdir})
+  install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/wbgrasp)
+endif()

@@ -1,0 +1,54 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+add_library(wbgrasp_test_main OBJECT test_main.cpp)
+target_link_libraries(wbgrasp_test_main PUBLIC doctest::doctest wbgrasp::core)
+
+# One test executable per module folder; every TEST_CASE becomes a CTest test.
+# Tests that take long carry the doctest decorator test_suite("slow") and the CTest label "slow".
+function(wbgrasp_test_module dir)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  set(_t test_${dir})
+  add_executable(${_t} ${_srcs} $<TARGET_OBJECTS:wbgrasp_test_main>)
+  target_link_libraries(${_t} PRIVATE doctest::doctest wbgrasp::core ${ARGN})
+  target_compile_definitions(${_t} PRIVATE WBGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                           WBGRASP_TOOL="$<TARGET_FILE_DIR:${_t}>/wbgrasp")
+  target_compile_options(${_t} PRIVATE -Wall -Wextra)
+  doctest_discover_tests(${_t} TEST_PREFIX "${dir}: " WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+wbgrasp_test_module(concepts)
+wbgrasp_test_module(geometry)
+wbgrasp_test_module(io)
+if(TARGET wbgrasp::simbody)
+  wbgrasp_test_module(simbody wbgrasp::simbody)
+endif()
+if(WBGRASP_BUILD_EXAMPLES)
+  wbgrasp_test_module(tool)
+  if(TARGET test_tool)
+    add_dependencies(test_tool wbgrasp)
+  endif()
+endif()
+
+# ---- compile-fail pairs: the ok file must build, the ko file must fail with a readable message.
+# Each pair is one source built twice, with and without WBGRASP_FAILTEST_KO.
+file(GLOB _fail_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/failtest/*.cpp)
+foreach(_src ${_fail_srcs})
+  get_filename_component(_n ${_src} NAME_WE)
+  file(STRINGS ${_src} _expect REGEX "^// expect: ")
+  string(REPLACE "// expect: " "" _expect "${_expect}")
+  foreach(_kind ok ko)
+    add_library(failtest_${_n}_${_kind} OBJECT EXCLUDE_FROM_ALL ${_src})
+    target_link_libraries(failtest_${_n}_${_kind} PRIVATE wbgrasp::core)
+    if(_kind STREQUAL "ko")
+      target_compile_definitions(failtest_${_n}_${_kind} PRIVATE WBGRASP_FAILTEST_KO)
+    endif()
+    add_test(NAME "failtest: ${_n} ${_kind}"
+             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target failtest_${_n}_${_kind})
+    set_tests_properties("failtest: ${_n} ${_kind}" PROPERTIES RESOURCE_LOCK failtest_build)
+  endforeach()
+  set_tests_properties("failtest: ${_n} ko" PROPERTIES PASS_REGULAR_EXPRESSION "${_expect}")
+endforeach()
