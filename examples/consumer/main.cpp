@@ -1,0 +1,34 @@
+// A downstream program: places a mug-like object with the header-only core, checks its mass
+// properties in Simbody through the adapter, and works on a point type of its own.
+#include <cmath>
+#include <cstdio>
+
+#include "wbgrasp/geometry.hpp"
+#include "wbgrasp/simbody/object_body.hpp"
+
+namespace user {
+struct Point {
+  double x, y, z;
+};
+}  // namespace user
+
+template <>
+struct wbgrasp::point_traits<user::Point> {
+  using scalar_type = double;
+  static double get(const user::Point& p, int i) { return i == 0 ? p.x : i == 1 ? p.y : p.z; }
+  static user::Point make(double x, double y, double z) { return {x, y, z}; }
+};
+static_assert(wbgrasp::Point3<user::Point>);
+
+int main() {
+  wbgrasp::ObjectModel mug;
+  mug.name = "mug";
+  mug.primitives = {wbgrasp::Cylinder{0.04, 0.05}, wbgrasp::Box{wbgrasp::Vec3<double>(0.01, 0.005, 0.03)}};
+  const wbgrasp::PlacedObject placed = wbgrasp::place_on_table(mug);
+  const auto com = wbgrasp::from_eigen<user::Point>(placed.com_W());
+  const auto flight = wbgrasp::simbody::fly_free(placed, wbgrasp::Vec3<double>::Zero(), 0.1, true);
+  const double drop = placed.com_W().z() - flight.com_W.z();  // g t^2 / 2 = 0.04905 m
+  std::printf("%s: mass %.4f kg, com (%.4f, %.4f, %.4f) m, Simbody %s drop in 0.1 s %.5f m\n", mug.name.c_str(),
+              placed.mass_M.mass, com.x, com.y, com.z, wbgrasp::simbody::simbody_version().c_str(), drop);
+  return std::abs(drop - 0.5 * 9.81 * 0.01) < 1e-6 ? 0 : 1;
+}
