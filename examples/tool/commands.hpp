@@ -1,0 +1,14 @@
+// wbgrasp tool: the command groups, each in its own file, registered on the top-level app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace wbgrasp::tool {
+
+/// Registers `object` and its subcommands on `app`; when one of them is chosen on the command line,
+/// `action` is set to the function that runs it and returns the exit code. (object_command.cpp)
+void add_object_command(CLI::App& app, std::function<int()>& action);
+
+}  // namespace wbgrasp::tool

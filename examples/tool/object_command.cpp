@@ -1,0 +1,254 @@
+// wbgrasp object: reading, describing and generating object files (thesis 3.4, 5.6.2).
+//
+//   wbgrasp object info FILE... [--json]
+//   wbgrasp object random --count N [--seed S] --out DIR [--json]
+//
+// `object info` reads every file before it prints anything: if any file is bad, each bad file
+// gets its one line on stderr, nothing goes to stdout, and the exit code is 2. So a script gets
+// either the whole answer or none of it.
+//
+// `object random` writes DIR/random-001.json ... (the number has at least 3 digits, more when N >
+// 999), creating DIR if needed and replacing files of the same names. Each file is written
+// atomically; if a write fails, the tool stops there with exit code 1: the files before it are
+// complete, the failed one is absent (or left as it was), and no temporary file remains.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "wbgrasp/geometry/placed_object.hpp"
+#include "wbgrasp/geometry/random_objects.hpp"
+#include "wbgrasp/io/object_json.hpp"
+#include "commands.hpp"
+
+namespace wbgrasp::tool {
+
+namespace {
+
+namespace fs = std::filesystem;
+using io::Json;
+
+constexpr int exit_ok = 0;
+constexpr int exit_failed = 1;
+constexpr int exit_bad_input = 2;
+constexpr int exit_internal = 3;
+
+/// Largest --count accepted: guards against a slip of the finger filling the disk.
+constexpr int max_random_count = 1000000;
+
+void report(const std::string& message) { std::cerr << "wbgrasp: " << message << "\n"; }
+
+/// Flushes stdout; exit code 1 with a message if it could not be written (a closed pipe, a full disk).
+int finish_output() {
+  std::cout.flush();
+  if (std::cout) return exit_ok;
+  report("cannot write to standard output");
+  return exit_failed;
+}
+
+// ---- object info -------------------------------------------------------------------------------
+
+struct InfoOptions {
+  std::vector<std::string> files;
+  bool json = false;
+};
+
+Json json_vec(const Vec3<double>& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+std::string shape_list(const ObjectModel& m) {
+  std::string s;
+  for (const Primitive& p : m.primitives) {
+    if (!s.empty()) s += ", ";
+    s += std::visit([](const auto& shape) { return std::string(shape_name(shape)); }, p);
+  }
+  return s;
+}
+
+/// The JSON record of one object; the field names are documented in README.md.
+Json info_json(const std::string& file, const PlacedObject& o) {
+  const RigidTransform<double> X_WO = o.X_WO();
+  const Vec3<double> rpy = rpy_from_rotation(o.X_WM.R);
+  Json j;
+  j["file"] = file;
+  j["name"] = o.model.name;
+  j["primitive_count"] = o.model.primitives.size();
+  Json shapes = Json::array();
+  for (const Primitive& p : o.model.primitives)
+    shapes.push_back(std::visit([](const auto& shape) { return std::string(shape_name(shape)); }, p));
+  j["primitive_shapes"] = shapes;
+  j["volume_m3"] = o.mass_M.volume;
+  j["density_kg_m3"] = o.model.density;
+  j["mass_kg"] = o.mass_M.mass;
+  j["bbox_min_m"] = json_vec(o.box_W.min());
+  j["bbox_max_m"] = json_vec(o.box_W.max());
+  j["bbox_size_m"] = json_vec(o.box_W.sizes());
+  j["object_frame"] = {{"origin_m", json_vec(X_WO.p)},
+                       {"x_axis", json_vec(X_WO.R.col(0))},
+                       {"y_axis", json_vec(X_WO.R.col(1))},
+                       {"z_axis", json_vec(X_WO.R.col(2))}};
+  j["inertia_diag_world_kg_m2"] = json_vec(o.inertia_W().diagonal());
+  j["resting_pose"] = {{"position_m", json_vec(o.X_WM.p)},
+                       {"rpy_rad", json_vec(rpy)},
+                       {"rpy_deg", json_vec(rpy * (180.0 / std::numbers::pi))}};
+  j["intended_templates"] = o.model.intended_templates;
+  j["description"] = o.model.description;
+  return j;
+}
+
+/// A number for people: 6 significant digits, rounding noise below 1e-12 shown as 0.
+std::string num(double v) {
+  if (std::abs(v) < 1e-12) v = 0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+std::string vec(const Vec3<double>& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; }
+
+void print_info_text(const std::string& file, const PlacedObject& o) {
+  const RigidTransform<double> X_WO = o.X_WO();
+  const Vec3<double> rpy_deg = rpy_from_rotation(o.X_WM.R) * (180.0 / std::numbers::pi);
+  std::string templates;
+  for (int t : o.model.intended_templates) templates += (templates.empty() ? "" : ", ") + std::to_string(t);
+  std::cout << o.model.name << "  (" << file << ")\n"
+            << "  primitives    " << o.model.primitives.size() << ": " << shape_list(o.model) << "\n"
+            << "  volume        " << num(o.mass_M.volume) << " m^3\n"
+            << "  mass          " << num(o.mass_M.mass) << " kg  (density " << num(o.model.density) << " kg/m^3)\n"
+            << "  bbox min      " << vec(o.box_W.min()) << " m\n"
+            << "  bbox max      " << vec(o.box_W.max()) << " m\n"
+            << "  bbox size     " << vec(o.box_W.sizes()) << " m\n"
+            << "  object frame  origin " << vec(X_WO.p) << " m (centre of mass)\n"
+            << "                x " << vec(X_WO.R.col(0)) << "  y " << vec(X_WO.R.col(1)) << "  z "
+            << vec(X_WO.R.col(2)) << "\n"
+            << "  inertia       " << vec(o.inertia_W().diagonal()) << " kg m^2 (Ixx, Iyy, Izz in world axes)\n"
+            << "  resting pose  position " << vec(o.X_WM.p) << " m  rpy " << vec(rpy_deg) << " deg (model frame)\n"
+            << "  templates     " << (templates.empty() ? "none" : templates) << "\n";
+  if (!o.model.description.empty()) std::cout << "  description   " << o.model.description << "\n";
+}
+
+int run_info(const InfoOptions& opt) {
+  std::vector<ObjectModel> models;
+  bool bad = false;
+  for (const std::string& file : opt.files) {
+    io::Result<ObjectModel> m = io::read_object(file);
+    if (!m) {
+      report(m.error().message);
+      bad = true;
+      continue;
+    }
+    models.push_back(std::move(m).value());
+  }
+  if (bad) return exit_bad_input;
+
+  Json all = Json::array();
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const PlacedObject o = place_on_table(models[i]);
+    if (opt.json) {
+      all.push_back(info_json(opt.files[i], o));
+    } else {
+      if (i > 0) std::cout << "\n";
+      print_info_text(opt.files[i], o);
+    }
+  }
+  if (opt.json) std::cout << all.dump(2) << "\n";
+  return finish_output();
+}
+
+// ---- object random -----------------------------------------------------------------------------
+
+struct RandomOptions {
+  int count = 0;
+  std::uint64_t seed = 1;
+  std::string out;
+  bool json = false;
+};
+
+int run_random(const RandomOptions& opt) {
+  if (opt.count < 1 || opt.count > max_random_count) {
+    report("--count: must be from 1 to " + std::to_string(max_random_count) + ", got " + std::to_string(opt.count));
+    return exit_bad_input;
+  }
+  const fs::path dir(opt.out);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    report(opt.out + ": --out: exists and is not a directory");
+    return exit_bad_input;
+  }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    report(opt.out + ": cannot create directory: " + ec.message());
+    return exit_failed;
+  }
+
+  const std::vector<ObjectModel> models = random_objects(RandomObjectSettings{}, opt.seed, opt.count);
+  const int digits = std::max(3, static_cast<int>(std::to_string(opt.count).size()));
+  std::vector<std::string> written;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "random-%0*zu.json", digits, i + 1);
+    const fs::path file = dir / name;
+    if (io::Result<void> v = io::validate_object(models[i], file.string()); !v) {
+      report("internal error: the generator made an invalid object: " + v.error().message);
+      return exit_internal;
+    }
+    if (io::Result<void> w = io::write_object(file, models[i]); !w) {
+      report(w.error().message);
+      return exit_failed;
+    }
+    written.push_back(file.string());
+  }
+
+  if (opt.json) {
+    Json j;
+    j["out_dir"] = opt.out;
+    j["seed"] = opt.seed;
+    j["count"] = opt.count;
+    j["files"] = written;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    const std::string first = fs::path(written.front()).filename().string();
+    const std::string last = fs::path(written.back()).filename().string();
+    std::cout << "wrote " << written.size() << " random object" << (written.size() == 1 ? "" : "s") << " (seed "
+              << opt.seed << ") to " << opt.out << ": " << first << (written.size() == 1 ? "" : " .. " + last) << "\n";
+  }
+  return finish_output();
+}
+
+}  // namespace
+
+void add_object_command(CLI::App& app, std::function<int()>& action) {
+  CLI::App* object = app.add_subcommand("object", "Read, describe and generate object files (JSON)");
+  object->require_subcommand(1);
+
+  auto info = std::make_shared<InfoOptions>();
+  CLI::App* info_cmd = object->add_subcommand(
+      "info",
+      "Describe objects placed on the table: volume, mass, world bounding box, object frame, inertia, resting "
+      "pose. Every file is read first; if any is bad, each bad one is reported and nothing is printed (exit 2).");
+  info_cmd->add_option("files", info->files, "Object files (.json)")->required()->type_name("FILE");
+  info_cmd->add_flag("--json", info->json, "Print one JSON array, one record per file, SI field names");
+  info_cmd->callback([info, &action] { action = [info] { return run_info(*info); }; });
+
+  auto random = std::make_shared<RandomOptions>();
+  CLI::App* random_cmd = object->add_subcommand(
+      "random",
+      "Generate random test objects (thesis 5.6.2) into DIR/random-001.json ...; the same seed gives the same "
+      "files, byte for byte");
+  random_cmd->add_option("--count", random->count, "Number of objects, 1 to 1000000")->required();
+  random_cmd->add_option("--seed", random->seed, "Seed of the generator")->capture_default_str();
+  random_cmd->add_option("--out", random->out, "Directory to write to (created if needed)")
+      ->required()
+      ->type_name("DIR");
+  random_cmd->add_flag("--json", random->json, "Print a JSON summary: out_dir, seed, count, files");
+  random_cmd->callback([random, &action] { action = [random] { return run_random(*random); }; });
+}
+
+}  // namespace wbgrasp::tool

@@ -1,0 +1,9 @@
+// wbgrasp: the io module: JSON file formats (objects now; robots, demonstrations, sequences,
+// databases and results as the stages land), errors as values, atomic writes.
+#pragma once
+
+#include "wbgrasp/io/atomic_write.hpp"
+#include "wbgrasp/io/json_input.hpp"
+#include "wbgrasp/io/json_text.hpp"
+#include "wbgrasp/io/object_json.hpp"
+#include "wbgrasp/io/result.hpp"
