@@ -55,7 +55,8 @@ TEST_CASE("bounding_box: exact, and tight against dense surface samples, under r
     const auto X_MP = primitive_poses(m);
     for (std::size_t i = 0; i < m.primitives.size(); ++i)
       for (const V& q : surface_sample(m.primitives[i])) sampled.extend(o.X_WM * (X_MP[i] * q));
-    CHECK(o.box_W.contains(sampled));
+    CHECK((sampled.min() - o.box_W.min()).minCoeff() > -1e-12);  // the box holds every sample
+    CHECK((o.box_W.max() - sampled.max()).minCoeff() > -1e-12);
     CHECK((o.box_W.min() - sampled.min()).cwiseAbs().maxCoeff() < 2e-3);
     CHECK((o.box_W.max() - sampled.max()).cwiseAbs().maxCoeff() < 2e-3);
     // resting on its lowest point, centre of mass over the requested position

@@ -1,0 +1,212 @@
+// wbgrasp: the randomly generated test objects of thesis 5.6.2.
+//
+// "Each object has one to three primitives, each with minimum bounding dimensions of 1 inch and
+// maximum bounding dimensions of 12 inches, [...] in a line with their axes of symmetry lined up.
+// Each object starts with the line through its primitives lined up with the global x, y, or
+// z-axes; they are then rotated by a random angle between -45 and +45 degrees around the global
+// z-axis. Objects are allowed to tip over due to gravity [...]. Also, objects that are more than
+// usually liable to tip over despite being perfectly balanced [...] are eliminated": vertical
+// objects whose bottom primitive is a sphere, or whose bottom primitive's bottom face has less
+// than 1/4 of the area of the object's bounding box.
+//
+// One draw, in this order (every number from std::mt19937_64 through the mappings in
+// detail::uniform01 / detail::uniform_int, which are ours, so a seed gives the same objects with
+// every standard library; std::uniform_*_distribution are implementation-defined):
+//   1. primitive count, uniform in [min_primitives, max_primitives];
+//   2. per primitive, bottom first: shape uniform among sphere, cylinder, box; then its bounding
+//      dimensions, each uniform in [min_dimension, max_dimension]: a sphere's diameter; a
+//      cylinder's diameter, then length; a box's three edges (x, y, then z along the line);
+//   3. the line: uniform among world x, y, z (model +z onto world +x, +y or +z); a horizontal
+//      line also turns about itself by 0 or 90 degrees (uniform), so a box can lie on either of
+//      its side faces;
+//   4. yaw, uniform in [-max_yaw, max_yaw], about the world z axis;
+//   5. a vertical object that breaks an elimination rule is thrown away and steps 1-4 are redrawn
+//      (so vertical objects end up rarer than 1 in 3);
+//   6. the object is settled with rest_on_table (it tips if it would);
+//   7. its centre of mass is put at an x, y uniform in the box [com_xy_min, com_xy_max].
+// Object i of a seed depends only on (seed, i): its engine is seeded from both.
+//
+// Choices the thesis leaves open: the bounding box of rule 2 is the object's own, in its model
+// axes (yaw does not change it); which end of the line is the bottom follows the primitive order;
+// the x, y region is ours (in front of the robot, within both hands' reach), and so is the
+// tipping model (rest_on_table, a geometric approximation of the simulator's physics).
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "wbgrasp/geometry/resting_pose.hpp"
+
+namespace wbgrasp {
+
+/// Settings of the random object generator; the defaults are the thesis's (5.6.2).
+struct RandomObjectSettings {
+  int min_primitives = 1;
+  int max_primitives = 3;
+  /// Bounding dimensions of each primitive, m: the thesis's 1 to 12 inches (1 in = 0.0254 m).
+  double min_dimension = 0.0254;
+  double max_dimension = 0.3048;
+  double density = default_density;       ///< kg/m^3 (3.2.1)
+  double max_yaw = std::numbers::pi / 4;  ///< rad: yaw uniform in [-45 deg, +45 deg]
+  /// The region, m, the centre of mass is drawn in: in front of the robot (x to its right, y away
+  /// from the table edge), well within reach of both hands of the default robot. Ours, not the thesis's.
+  Eigen::Vector2d com_xy_min{-0.10, 0.25};
+  Eigen::Vector2d com_xy_max{0.10, 0.40};
+  bool eliminate_unstable = true;          ///< apply the two elimination rules to vertical objects
+  double min_bottom_area_fraction = 0.25;  ///< rule 2: bottom face area over bounding-box footprint
+  int max_draws = 100000;                  ///< per object, before giving up on the rules
+  RestRequest rest;                        ///< how objects tip (rest_on_table)
+};
+
+/// The world axis the line through an object's primitives starts along.
+enum class LineAxis { x, y, z };
+
+/// One generated object with the choices that made it.
+struct RandomObjectDraw {
+  ObjectModel model;                              ///< at rest, centre of mass at the drawn x, y
+  LineAxis line = LineAxis::z;                    ///< the world axis the line started along
+  double roll = 0;                                ///< rad, turn of a horizontal line about itself: 0 or pi/2
+  double yaw = 0;                                 ///< rad, about world z
+  Vec3<double> start_rpy = Vec3<double>::Zero();  ///< rad, the orientation before settling
+  int eliminated = 0;                             ///< draws thrown away by the elimination rules before this one
+  RestResult rest;                                ///< how it settled
+};
+
+namespace detail {
+
+/// SplitMix64 (Steele, Lea, Flood 2014): a well-mixed 64-bit hash used to derive seeds.
+inline std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+/// Uniform double in [0, 1) from the top 53 bits of one draw; the same on every platform.
+inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+/// Uniform double in [lo, hi).
+inline double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
+
+/// Uniform integer in [lo, hi] (lo <= hi), unbiased by rejection; the same on every platform.
+inline int uniform_int(std::mt19937_64& rng, int lo, int hi) {
+  const std::uint64_t n = static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo) + 1;
+  const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+  const std::uint64_t limit = max - max % n;  // a multiple of n
+  std::uint64_t x;
+  do x = rng();
+  while (x >= limit);
+  return lo + static_cast<int>(x % n);
+}
+
+/// Area of the face a primitive stands on when its axis is vertical; 0 for a sphere (a point).
+inline double bottom_face_area(const Primitive& p) {
+  if (const auto* c = std::get_if<Cylinder>(&p)) return std::numbers::pi * c->radius * c->radius;
+  if (const auto* b = std::get_if<Box>(&p)) return 4.0 * b->half_extents.x() * b->half_extents.y();
+  return 0.0;
+}
+
+inline const char* line_name(LineAxis a) { return a == LineAxis::x ? "x" : (a == LineAxis::y ? "y" : "z"); }
+
+}  // namespace detail
+
+/// Whether a vertical object (line along world z, primitive 0 at the bottom) passes the
+/// elimination rules of 5.6.2: its bottom primitive is not a sphere, and its bottom face has at
+/// least min_bottom_area_fraction of the area of the object's bounding-box footprint (model axes).
+inline bool passes_elimination_rules(const ObjectModel& m, double min_bottom_area_fraction = 0.25) {
+  if (m.primitives.empty() || std::holds_alternative<Sphere>(m.primitives.front())) return false;
+  const Eigen::Vector3d e = bounding_box(m, RigidTransform<double>{}).sizes();
+  return detail::bottom_face_area(m.primitives.front()) >= min_bottom_area_fraction * e.x() * e.y();
+}
+
+/// R_WM of a random object before it settles: model z onto world `line` (+x, +y or +z), turned
+/// by `roll` about that line, then by `yaw` about world z.
+inline Mat3<double> start_rotation(LineAxis line, double roll, double yaw) {
+  using AA = Eigen::AngleAxis<double>;
+  Mat3<double> R_line = Mat3<double>::Identity();
+  if (line == LineAxis::x) R_line = AA(roll, Vec3<double>::UnitX()) * AA(std::numbers::pi / 2, Vec3<double>::UnitY());
+  if (line == LineAxis::y) R_line = AA(roll, Vec3<double>::UnitY()) * AA(-std::numbers::pi / 2, Vec3<double>::UnitX());
+  return AA(yaw, Vec3<double>::UnitZ()).toRotationMatrix() * R_line;
+}
+
+/// Object `index` (0-based) of the random set of `seed`: drawn, checked, settled and placed as in
+/// the top of this header. Named "random-NNN" with NNN = index + 1.
+/// Complexity: a few draws, plus one rest_on_table.
+/// Thesis 5.6.2.
+inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64_t seed, int index) {
+  std::mt19937_64 rng(detail::splitmix64(detail::splitmix64(seed) + static_cast<std::uint64_t>(index)));
+  RandomObjectDraw d;
+  ObjectModel& m = d.model;
+  m.density = s.density;
+  for (int draw = 0;; ++draw) {
+    m.primitives.clear();
+    const int count = detail::uniform_int(rng, s.min_primitives, s.max_primitives);
+    auto dim = [&] { return detail::uniform(rng, s.min_dimension, s.max_dimension); };
+    for (int i = 0; i < count; ++i) {
+      switch (detail::uniform_int(rng, 0, 2)) {
+        case 0:
+          m.primitives.emplace_back(Sphere{0.5 * dim()});
+          break;
+        case 1: {
+          const double diameter = dim();
+          m.primitives.emplace_back(Cylinder{0.5 * diameter, 0.5 * dim()});
+          break;
+        }
+        default: {
+          const double ex = dim(), ey = dim(), ez = dim();
+          m.primitives.emplace_back(Box{0.5 * Vec3<double>(ex, ey, ez)});
+          break;
+        }
+      }
+    }
+    d.line = static_cast<LineAxis>(detail::uniform_int(rng, 0, 2));
+    d.roll = d.line == LineAxis::z ? 0.0 : detail::uniform_int(rng, 0, 1) * (std::numbers::pi / 2);
+    d.yaw = detail::uniform(rng, -s.max_yaw, s.max_yaw);
+    if (d.line != LineAxis::z || !s.eliminate_unstable || passes_elimination_rules(m, s.min_bottom_area_fraction))
+      break;
+    if (draw + 1 >= s.max_draws) break;  // settings that eliminate everything: keep the last draw
+    ++d.eliminated;
+  }
+
+  d.start_rpy = rpy_from_rotation(start_rotation(d.line, d.roll, d.yaw));
+  m.placement.rpy = d.start_rpy;
+
+  d.rest = rest_on_table(m, s.rest);
+  m.placement = d.rest.placement;
+  m.placement.position_xy = {detail::uniform(rng, s.com_xy_min.x(), s.com_xy_max.x()),
+                             detail::uniform(rng, s.com_xy_min.y(), s.com_xy_max.y())};
+  d.rest.placement.position_xy = m.placement.position_xy;
+  d.rest.X_WM = table_pose(m);
+
+  char name[32];
+  std::snprintf(name, sizeof name, "random-%03d", index + 1);
+  m.name = name;
+  char turn[40] = "";
+  if (d.line != LineAxis::z) std::snprintf(turn, sizeof turn, ", turned %.0f deg about itself", rad_to_deg(d.roll));
+  char text[360];
+  std::snprintf(text, sizeof text,
+                "Random test object (thesis 5.6.2), seed %llu, object %d: %zu primitive(s) in a line along world "
+                "%s%s, yaw %.1f deg; %s; %d draw(s) eliminated before it.",
+                static_cast<unsigned long long>(seed), index + 1, m.primitives.size(), detail::line_name(d.line), turn,
+                rad_to_deg(d.yaw),
+                d.rest.tipped ? (d.rest.converged ? "tipped over to rest" : "tipping stopped at the step cap")
+                              : "stands as placed",
+                d.eliminated);
+  m.description = text;
+  return d;
+}
+
+/// The first `count` objects of the random set of `seed` (thesis 5.6.2): random_object(s, seed, i)
+/// for i = 0 .. count-1, so a longer set extends a shorter one. Complexity O(count) rest_on_table calls.
+inline std::vector<ObjectModel> random_objects(const RandomObjectSettings& s, std::uint64_t seed, int count) {
+  std::vector<ObjectModel> out;
+  out.reserve(static_cast<std::size_t>(std::max(0, count)));
+  for (int i = 0; i < count; ++i) out.push_back(random_object(s, seed, i).model);
+  return out;
+}
+
+}  // namespace wbgrasp
