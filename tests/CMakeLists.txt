@@ -17,7 +17,7 @@ function(wbgrasp_test_module dir)
   target_compile_definitions(${_t} PRIVATE WBGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            WBGRASP_TOOL="$<TARGET_FILE_DIR:${_t}>/wbgrasp")
   target_compile_options(${_t} PRIVATE -Wall -Wextra)
-  doctest_discover_tests(${_t} TEST_PREFIX "${dir}: " WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  doctest_discover_tests(${_t} TEST_PREFIX "${dir}: " ADD_LABELS 1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
 wbgrasp_test_module(concepts)

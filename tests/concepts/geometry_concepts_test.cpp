@@ -127,6 +127,7 @@ struct wbgrasp::point_traits<bad::IntScalar> {
 };
 
 using namespace wbgrasp;
+using V3 = Vec3<double>;
 
 // archetypes
 static_assert(Point3<archetype::Point>);
@@ -181,4 +182,36 @@ TEST_CASE("support_point: a user's ellipsoid is supported like any convex shape"
   CHECK(support_point(Sphere{0.5}, Vec3<double>(0, 3, 4)).isApprox(Vec3<double>(0, 0.3, 0.4)));
   // capsule: a segment core
   CHECK(support_point(Capsule{0.1, 0.2}, Vec3<double>(0, 0, -2)).isApprox(Vec3<double>(0, 0, -0.3)));
+}
+
+namespace {
+template <class T>
+user::Pose<T> user_pose(T angle, const Vec3<T>& axis, const Vec3<T>& t) {
+  const Eigen::Quaternion<T> q(Eigen::AngleAxis<T>(angle, axis.normalized()));
+  return {{q.w(), q.x(), q.y(), q.z()}, {t.x(), t.y(), t.z()}};
+}
+}  // namespace
+
+TEST_CASE("distance: a user's ellipsoid and pose type against the core's box, same answer as Eigen poses") {
+  const user::Ellipsoid e{0.05, 0.03, 0.02};
+  const Box b{V3(0.1, 0.1, 0.1)};
+  const auto X_WE = user_pose(0.3, Vec3<double>(1, 1, 0), Vec3<double>(0.3, 0, 0));
+  const auto X_WB = user_pose(0.0, Vec3<double>(0, 0, 1), Vec3<double>(0, 0, 0));
+  const DistanceResult<double> r = distance(e, X_WE, b, X_WB);
+  const DistanceResult<double> ref = distance(e, to_rigid(X_WE), b, to_rigid(X_WB));
+  CHECK(r.converged);
+  CHECK(r.signed_distance == doctest::Approx(ref.signed_distance));
+  // the ellipsoid's nearest point to the box face x = 0.1 is its support point along -x
+  const Vec3<double> s = to_rigid(X_WE) * support_point(e, to_rigid(X_WE).R.transpose() * -Vec3<double>::UnitX());
+  CHECK(r.signed_distance == doctest::Approx(s.x() - 0.1).epsilon(1e-6));
+  CHECK(r.normal.isApprox(-Vec3<double>::UnitX(), 1e-6));
+}
+
+TEST_CASE_TEMPLATE("nearest_point: a user's pose type, float and double", T, float, double) {
+  const CylinderTpl<T> c{T(0.05), T(0.1)};
+  const auto X_WC = user_pose(T(1.5707963), Vec3<T>(0, 1, 0), Vec3<T>(T(0.2), T(0.3), T(0.05)));
+  // lying along world x: the point 0.1 m above the axis is 0.05 m from the surface
+  const NearestPoint<T> n = nearest_point(c, X_WC, Vec3<T>(T(0.2), T(0.3), T(0.15)));
+  CHECK(n.signed_distance == doctest::Approx(0.05).epsilon(1e-4));
+  CHECK(n.point.z() == doctest::Approx(0.1).epsilon(1e-4));
 }

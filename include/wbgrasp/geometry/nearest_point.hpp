@@ -17,9 +17,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "wbgrasp/geometry/detail/primitive_scalar.hpp"
 #include "wbgrasp/geometry/eigen_traits.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
 #include "wbgrasp/geometry/placement.hpp"
@@ -30,11 +32,11 @@ namespace wbgrasp {
 /// Invariant: p = point + signed_distance * normal.
 template <Scalar S = double>
 struct NearestPoint {
-  Vec3<S> point = Vec3<S>::Zero();                 ///< nearest point on the boundary, m
-  S signed_distance{};                             ///< |p - point|, negative when p is inside, m
-  Vec3<S> normal = Vec3<S>::UnitZ();               ///< outward unit normal of the boundary at point
-  int primitive = -1;                              ///< objects: index of the primitive point lies on
-  bool exact = true;                               ///< objects: false where the inside approximation was used
+  Vec3<S> point = Vec3<S>::Zero();    ///< nearest point on the boundary, m
+  S signed_distance{};                ///< |p - point|, negative when p is inside, m
+  Vec3<S> normal = Vec3<S>::UnitZ();  ///< outward unit normal of the boundary at point
+  int primitive = -1;                 ///< objects: index of the primitive point lies on
+  bool exact = true;                  ///< objects: false where the inside approximation was used
 };
 
 namespace detail {
@@ -61,23 +63,23 @@ Vec3<S> outward_or(const Vec3<S>& p, const Vec3<S>& q, const Vec3<S>& fallback) 
 /// At the centre, where every boundary point is nearest, the +z pole is returned.
 /// Complexity O(1).
 template <Scalar S>
-[[nodiscard]] NearestPoint<S> nearest_point(const SphereTpl<S>& s, const Vec3<S>& p_S) {
+[[nodiscard]] NearestPoint<S> nearest_point(const SphereTpl<S>& s, const std::type_identity_t<Vec3<S>>& p_S) {
   const S d = p_S.norm();
   const Vec3<S> n = d > S(0) ? Vec3<S>(p_S / d) : Vec3<S>::UnitZ();
   return {s.radius * n, d - s.radius, n};
 }
 
 /// Nearest boundary point of a box to p_S (box frame). Outside: the clamped point. Inside or on
-/// the boundary: the projection onto the nearest face (ties go to the lowest axis index, +
-/// side before -). Complexity O(1).
+/// the boundary: the projection onto the nearest face (ties go to the lowest axis index, and a
+/// zero coordinate to the + face). Complexity O(1).
 template <Scalar S>
-[[nodiscard]] NearestPoint<S> nearest_point(const BoxTpl<S>& b, const Vec3<S>& p_S) {
+[[nodiscard]] NearestPoint<S> nearest_point(const BoxTpl<S>& b, const std::type_identity_t<Vec3<S>>& p_S) {
   const Vec3<S>& h = b.half_extents;
   const Vec3<S> q = p_S.cwiseMax(-h).cwiseMin(h);
   if ((p_S.cwiseAbs().array() > h.array()).any()) {
     const S d = (p_S - q).norm();
     // d > 0 here; the fallback only guards against underflow.
-    return {q, d, detail::outward_or(p_S, q, Vec3<S>::UnitZ())};
+    return {q, d, detail::outward_or<S>(p_S, q, Vec3<S>::UnitZ())};
   }
   int axis = 0;
   S best = h[0] - std::abs(p_S[0]);
@@ -96,17 +98,18 @@ template <Scalar S>
 /// the solid nearest to p. Inside or on the boundary: the projection onto the side or onto the
 /// nearer cap, whichever is closer (ties go to the side). Complexity O(1).
 template <Scalar S>
-[[nodiscard]] NearestPoint<S> nearest_point(const CylinderTpl<S>& c, const Vec3<S>& p_S) {
+[[nodiscard]] NearestPoint<S> nearest_point(const CylinderTpl<S>& c, const std::type_identity_t<Vec3<S>>& p_S) {
   const S rho = std::hypot(p_S.x(), p_S.y());
-  const S dr = rho - c.radius;           // > 0: outside the side
+  const S dr = rho - c.radius;                     // > 0: outside the side
   const S dz = std::abs(p_S.z()) - c.half_length;  // > 0: beyond a cap
   const Vec3<S> e = detail::radial_direction(p_S.x(), p_S.y());
   const S zs = detail::sign_or_plus(p_S.z());
   if (dr > S(0) || dz > S(0)) {
-    const Vec3<S> q = std::min(rho, c.radius) * e + Vec3<S>(S(0), S(0), std::clamp(p_S.z(), -c.half_length, c.half_length));
+    const Vec3<S> q =
+        std::min(rho, c.radius) * e + Vec3<S>(S(0), S(0), std::clamp(p_S.z(), -c.half_length, c.half_length));
     const S d = std::hypot(std::max(dr, S(0)), std::max(dz, S(0)));
     const Vec3<S> fallback = dr > S(0) ? e : Vec3<S>(S(0), S(0), zs);
-    return {q, d, detail::outward_or(p_S, q, fallback)};
+    return {q, d, detail::outward_or<S>(p_S, q, fallback)};
   }
   if (dr >= dz) return {c.radius * e + Vec3<S>(S(0), S(0), p_S.z()), dr, e};
   return {Vec3<S>(p_S.x(), p_S.y(), zs * c.half_length), dz, Vec3<S>(S(0), S(0), zs)};
@@ -115,7 +118,7 @@ template <Scalar S>
 /// Nearest boundary point of a capsule (segment along z) to p_S (capsule frame). On the axis
 /// segment itself, where a whole circle is nearest, the +x side is returned. Complexity O(1).
 template <Scalar S>
-[[nodiscard]] NearestPoint<S> nearest_point(const CapsuleTpl<S>& c, const Vec3<S>& p_S) {
+[[nodiscard]] NearestPoint<S> nearest_point(const CapsuleTpl<S>& c, const std::type_identity_t<Vec3<S>>& p_S) {
   const Vec3<S> a(S(0), S(0), std::clamp(p_S.z(), -c.half_length, c.half_length));
   const Vec3<S> v = p_S - a;
   const S d = v.norm();
@@ -125,17 +128,18 @@ template <Scalar S>
 
 /// Nearest boundary point of a primitive of an object, p_S in the primitive's frame.
 template <Scalar S>
-[[nodiscard]] NearestPoint<S> nearest_point(const PrimitiveTpl<S>& prim, const Vec3<S>& p_S) {
+[[nodiscard]] NearestPoint<S> nearest_point(const PrimitiveTpl<S>& prim, const std::type_identity_t<Vec3<S>>& p_S) {
   return std::visit([&](const auto& s) { return nearest_point(s, p_S); }, prim);
 }
 
 /// Nearest boundary point of a shape posed by X_WS to the world point p_W, answered in the world.
 /// Template Shape: SphereTpl, BoxTpl, CylinderTpl, CapsuleTpl or PrimitiveTpl of scalar S.
 template <class Shape, Scalar S>
-  requires requires(const Shape& s, const Vec3<S>& p) {
-    { nearest_point(s, p) } -> std::same_as<NearestPoint<S>>;
-  }
-[[nodiscard]] NearestPoint<S> nearest_point(const Shape& shape, const RigidTransform<S>& X_WS, const Vec3<S>& p_W) {
+requires requires(const Shape& s, const Vec3<S>& p) {
+  { nearest_point(s, p) } -> std::same_as<NearestPoint<S>>;
+}
+[[nodiscard]] NearestPoint<S> nearest_point(const Shape& shape, const RigidTransform<S>& X_WS,
+                                            const std::type_identity_t<Vec3<S>>& p_W) {
   NearestPoint<S> r = nearest_point(shape, Vec3<S>(X_WS.R.transpose() * (p_W - X_WS.p)));
   r.point = X_WS * r.point;
   r.normal = X_WS.R * r.normal;
@@ -144,8 +148,10 @@ template <class Shape, Scalar S>
 
 /// The same, the pose given as any adapted transform type X (see concepts/geometry.hpp).
 template <class Shape, Transform3 X>
-  requires(!std::same_as<X, RigidTransform<transform_scalar_t<X>>>) &&
-          requires(const Shape& s, const Vec3<transform_scalar_t<X>>& p) { nearest_point(s, p); }
+requires(!std::same_as<X, RigidTransform<transform_scalar_t<X>>>) &&
+    requires(const Shape& s, const Vec3<transform_scalar_t<X>>& p) {
+  nearest_point(s, p);
+}
 [[nodiscard]] auto nearest_point(const Shape& shape, const X& X_WS, const Vec3<transform_scalar_t<X>>& p_W) {
   return nearest_point(shape, to_rigid(X_WS), p_W);
 }
@@ -172,7 +178,7 @@ template <class Shape, Transform3 X>
 /// Complexity O(n^2) for n primitives inside, O(n) outside.
 template <Scalar S>
 [[nodiscard]] NearestPoint<S> nearest_point(const ObjectModelTpl<S>& m, const RigidTransform<S>& X_WM,
-                                            const Vec3<S>& p_W) {
+                                            const std::type_identity_t<Vec3<S>>& p_W) {
   const std::vector<RigidTransform<S>> X_MP = primitive_poses(m);
   const std::size_t n = m.primitives.size();
   if (n == 0) return {p_W, std::numeric_limits<S>::infinity(), Vec3<S>::UnitZ(), -1, false};
@@ -230,8 +236,8 @@ template <Scalar S>
             const Vec3<S> e = detail::radial_direction(p_P.x(), p_P.y());
             consider(Vec3<S>(s.radius * e + Vec3<S>(S(0), S(0), p_P.z()) + X_MP[i].p), e, i);
             for (S side : {S(1), S(-1)})
-              consider(Vec3<S>(Vec3<S>(p_P.x(), p_P.y(), side * s.half_length) + X_MP[i].p),
-                       Vec3<S>(S(0), S(0), side), i);
+              consider(Vec3<S>(Vec3<S>(p_P.x(), p_P.y(), side * s.half_length) + X_MP[i].p), Vec3<S>(S(0), S(0), side),
+                       i);
           } else {
             consider(near[i].point, near[i].normal, i);
           }
@@ -243,17 +249,18 @@ template <Scalar S>
 
 /// The same, the pose given as any adapted transform type X.
 template <Scalar S, Transform3 X>
-  requires(!std::same_as<X, RigidTransform<S>> && std::same_as<transform_scalar_t<X>, S>)
-[[nodiscard]] NearestPoint<S> nearest_point(const ObjectModelTpl<S>& m, const X& X_WM, const Vec3<S>& p_W) {
+requires(!std::same_as<X, RigidTransform<S>> && std::same_as<transform_scalar_t<X>, S>)
+    [[nodiscard]] NearestPoint<S> nearest_point(const ObjectModelTpl<S>& m, const X& X_WM,
+                                                const std::type_identity_t<Vec3<S>>& p_W) {
   return nearest_point(m, to_rigid(X_WM), p_W);
 }
 
 /// Signed distance of p_S to a shape (negative inside), shape frame: nearest_point(...).signed_distance.
-template <class Shape, Scalar S>
-  requires requires(const Shape& s, const Vec3<S>& p) {
-    { nearest_point(s, p) } -> std::same_as<NearestPoint<S>>;
-  }
-[[nodiscard]] S signed_distance(const Shape& shape, const Vec3<S>& p_S) {
+template <class Shape, Scalar S = detail::primitive_scalar_t<Shape>>
+requires requires(const Shape& s, const Vec3<S>& p) {
+  { nearest_point(s, p) } -> std::same_as<NearestPoint<S>>;
+}
+[[nodiscard]] S signed_distance(const Shape& shape, const std::type_identity_t<Vec3<S>>& p_S) {
   return nearest_point(shape, p_S).signed_distance;
 }
 

@@ -14,8 +14,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <variant>
 
+#include "wbgrasp/geometry/detail/primitive_scalar.hpp"
 #include "wbgrasp/geometry/eigen_traits.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
 
@@ -38,16 +40,16 @@ S box_ray_extent(const Vec3<S>& h, const Vec3<S>& u) {
 /// r / |u_xy| if it lands within the segment, else the hemispherical cap, t = h|u_z| + sqrt(r^2 -
 /// h^2 (1 - u_z^2)), the far root of |t u - (0, 0, +-h)| = r.
 template <Scalar S>
-[[nodiscard]] S surface_distance_in_direction(const SphereTpl<S>& s, const Vec3<S>& dir) {
+[[nodiscard]] S surface_distance_in_direction(const SphereTpl<S>& s, const std::type_identity_t<Vec3<S>>& dir) {
   return dir.squaredNorm() > S(0) ? s.radius : S(0);
 }
 template <Scalar S>
-[[nodiscard]] S surface_distance_in_direction(const BoxTpl<S>& b, const Vec3<S>& dir) {
+[[nodiscard]] S surface_distance_in_direction(const BoxTpl<S>& b, const std::type_identity_t<Vec3<S>>& dir) {
   const S n = dir.norm();
   return n > S(0) ? detail::box_ray_extent<S>(b.half_extents, dir / n) : S(0);
 }
 template <Scalar S>
-[[nodiscard]] S surface_distance_in_direction(const CylinderTpl<S>& c, const Vec3<S>& dir) {
+[[nodiscard]] S surface_distance_in_direction(const CylinderTpl<S>& c, const std::type_identity_t<Vec3<S>>& dir) {
   const S n = dir.norm();
   if (!(n > S(0))) return S(0);
   const S rho = std::hypot(dir.x(), dir.y()) / n, uz = std::abs(dir.z()) / n;
@@ -57,7 +59,7 @@ template <Scalar S>
   return t;
 }
 template <Scalar S>
-[[nodiscard]] S surface_distance_in_direction(const CapsuleTpl<S>& c, const Vec3<S>& dir) {
+[[nodiscard]] S surface_distance_in_direction(const CapsuleTpl<S>& c, const std::type_identity_t<Vec3<S>>& dir) {
   const S n = dir.norm();
   if (!(n > S(0))) return S(0);
   const S rho = std::hypot(dir.x(), dir.y()) / n, uz = std::abs(dir.z()) / n;
@@ -69,17 +71,17 @@ template <Scalar S>
   return hz + std::sqrt(std::max(S(0), c.radius * c.radius - c.half_length * c.half_length + hz * hz));
 }
 template <Scalar S>
-[[nodiscard]] S surface_distance_in_direction(const PrimitiveTpl<S>& p, const Vec3<S>& dir) {
+[[nodiscard]] S surface_distance_in_direction(const PrimitiveTpl<S>& p, const std::type_identity_t<Vec3<S>>& dir) {
   return std::visit([&](const auto& s) { return surface_distance_in_direction(s, dir); }, p);
 }
 
 /// The surface point of a primitive in direction dir from its centre, shape frame.
 /// Template Shape: SphereTpl, BoxTpl, CylinderTpl, CapsuleTpl or PrimitiveTpl of scalar S.
-template <class Shape, Scalar S>
-  requires requires(const Shape& s, const Vec3<S>& d) {
-    { surface_distance_in_direction(s, d) } -> std::same_as<S>;
-  }
-[[nodiscard]] Vec3<S> surface_point_in_direction(const Shape& shape, const Vec3<S>& dir) {
+template <class Shape, Scalar S = detail::primitive_scalar_t<Shape>>
+requires requires(const Shape& s, const Vec3<S>& d) {
+  { surface_distance_in_direction(s, d) } -> std::same_as<S>;
+}
+[[nodiscard]] Vec3<S> surface_point_in_direction(const Shape& shape, const std::type_identity_t<Vec3<S>>& dir) {
   const S n = dir.norm();
   if (!(n > S(0))) return Vec3<S>::Zero();
   return (surface_distance_in_direction(shape, dir) / n) * dir;
@@ -87,18 +89,20 @@ template <class Shape, Scalar S>
 
 /// The same for a shape posed by X_WS: dir_W in the world, the point returned in the world.
 template <class Shape, Scalar S>
-  requires requires(const Shape& s, const Vec3<S>& d) {
-    { surface_distance_in_direction(s, d) } -> std::same_as<S>;
-  }
+requires requires(const Shape& s, const Vec3<S>& d) {
+  { surface_distance_in_direction(s, d) } -> std::same_as<S>;
+}
 [[nodiscard]] Vec3<S> surface_point_in_direction(const Shape& shape, const RigidTransform<S>& X_WS,
-                                                 const Vec3<S>& dir_W) {
+                                                 const std::type_identity_t<Vec3<S>>& dir_W) {
   return X_WS * surface_point_in_direction(shape, Vec3<S>(X_WS.R.transpose() * dir_W));
 }
 
 /// The same, the pose given as any adapted transform type X.
 template <class Shape, Transform3 X>
-  requires(!std::same_as<X, RigidTransform<transform_scalar_t<X>>>) &&
-          requires(const Shape& s, const Vec3<transform_scalar_t<X>>& d) { surface_distance_in_direction(s, d); }
+requires(!std::same_as<X, RigidTransform<transform_scalar_t<X>>>) &&
+    requires(const Shape& s, const Vec3<transform_scalar_t<X>>& d) {
+  surface_distance_in_direction(s, d);
+}
 [[nodiscard]] Vec3<transform_scalar_t<X>> surface_point_in_direction(const Shape& shape, const X& X_WS,
                                                                      const Vec3<transform_scalar_t<X>>& dir_W) {
   return surface_point_in_direction(shape, to_rigid(X_WS), dir_W);
@@ -107,7 +111,8 @@ template <class Shape, Transform3 X>
 /// The surface point, in direction dir from the centre, of the box with half extents
 /// `half_extents` centred at the origin (the group bounding boxes of 6.3 in their own axes).
 template <Scalar S>
-[[nodiscard]] Vec3<S> box_surface_point_in_direction(const Vec3<S>& half_extents, const Vec3<S>& dir) {
+[[nodiscard]] Vec3<S> box_surface_point_in_direction(const Vec3<S>& half_extents,
+                                                     const std::type_identity_t<Vec3<S>>& dir) {
   const S n = dir.norm();
   if (!(n > S(0))) return Vec3<S>::Zero();
   return detail::box_ray_extent<S>(half_extents, dir / n) * (dir / n);
@@ -115,7 +120,8 @@ template <Scalar S>
 
 /// The surface point of an axis-aligned box in direction dir from its centre (same frame as the box).
 template <Scalar S>
-[[nodiscard]] Vec3<S> surface_point_in_direction(const Eigen::AlignedBox<S, 3>& box, const Vec3<S>& dir) {
+[[nodiscard]] Vec3<S> surface_point_in_direction(const Eigen::AlignedBox<S, 3>& box,
+                                                 const std::type_identity_t<Vec3<S>>& dir) {
   return box.center() + box_surface_point_in_direction<S>(S(0.5) * box.sizes(), dir);
 }
 
