@@ -192,8 +192,9 @@ int run_random(const RandomOptions& opt) {
   const int digits = std::max(3, static_cast<int>(std::to_string(opt.count).size()));
   std::vector<std::string> written;
   for (std::size_t i = 0; i < models.size(); ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "random-%0*zu.json", digits, i + 1);
+    std::string number = std::to_string(i + 1);
+    number.insert(0, static_cast<std::size_t>(std::max(0, digits - static_cast<int>(number.size()))), '0');
+    const std::string name = "random-" + number + ".json";
     const fs::path file = dir / name;
     if (io::Result<void> v = io::validate_object(models[i], file.string()); !v) {
       report("internal error: the generator made an invalid object: " + v.error().message);

@@ -137,7 +137,7 @@ struct QueryScales {
 /// came from (all in A's frame).
 template <Scalar S>
 struct SupportVertex {
-  Vec3<S> w, a, b;
+  Vec3<S> w = Vec3<S>::Zero(), a = Vec3<S>::Zero(), b = Vec3<S>::Zero();
 };
 
 /// The cores of A and B, B posed in A's frame by (R_AB, p_AB).

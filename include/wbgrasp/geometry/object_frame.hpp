@@ -93,7 +93,7 @@ RigidTransform<S> object_frame(const ObjectModelTpl<S>& m, const Mat3<S>& R_WM) 
 
   bool has_box = false;
   for (const auto& p : m.primitives) has_box = has_box || std::holds_alternative<BoxTpl<S>>(p);
-  Vec3<S> x_W;
+  Vec3<S> x_W = Vec3<S>::UnitX();
   if (m.primitives.size() == 1 && std::holds_alternative<SphereTpl<S>>(m.primitives[0])) {
     x_W = Vec3<S>::UnitX();
   } else if (has_box) {

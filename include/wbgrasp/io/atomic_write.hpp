@@ -36,7 +36,9 @@ inline Result<void> write_file_atomically(const std::filesystem::path& file, std
   for (int attempt = 0; attempt < 100 && f == nullptr; ++attempt) {
     char suffix[24];
     std::snprintf(suffix, sizeof suffix, ".tmp-%08x", static_cast<unsigned>(entropy()));
-    temp = dir / ("." + file.filename().string() + suffix);
+    std::string name(".");
+    name.append(file.filename().string()).append(suffix);
+    temp = dir / name;
     f = std::fopen(temp.string().c_str(), "wbx");  // "x": fail if it exists, never clobber another writer's file
     err = errno;
     if (f == nullptr && err != EEXIST) break;
