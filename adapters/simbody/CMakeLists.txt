@@ -7,6 +7,10 @@ file(GLOB _backend_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/backen
 add_library(wbgrasp_simbody_backend OBJECT ${_backend_srcs})
 set_target_properties(wbgrasp_simbody_backend PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(wbgrasp_simbody_backend PRIVATE Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
+# Debian's libSimTKcommon 3.7 is built without NDEBUG, and its StateImpl.h changes class layouts
+# under NDEBUG (CacheEntryInfo's debug version fields): a Release TU with -DNDEBUG crashes in
+# realizeTopology. Compile every backend TU as the library was.
+target_compile_options(wbgrasp_simbody_backend PRIVATE -UNDEBUG)
 
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(wbgrasp_simbody ${_srcs} $<TARGET_OBJECTS:wbgrasp_simbody_backend>)

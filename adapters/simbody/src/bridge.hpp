@@ -8,6 +8,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace wbgrasp::simbody::bridge {
 
@@ -31,5 +34,182 @@ const char* simbody_version();
 
 /// One free body, angular velocity w_W about its centre of mass, integrated with CPodes.
 FreeFlight fly_free(const RigidBodySpec& body, const Eigen::Vector3d& w_W, double seconds, bool gravity);
+
+// ---- the world: a robot at its table with one object (world.cpp in backend/) ----------------
+
+/// A rigid transform: X_AB maps B coordinates to A coordinates, p_A = R * p_B + p.
+struct Pose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+};
+
+/// Mass, centre of mass (body frame) and inertia about the centre of mass (body axes).
+struct MassSpec {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();
+};
+
+// ---- the robot contract ----
+// A kinematic tree. Link 0 is the root, welded to ground at RobotSpec::X_W0. Every other link i has
+// parent(i) < i and one joint, revolute or fixed, and
+//   X_W,i = X_W,parent * X_PJ(i) * Rot(axis_i, q_i)
+// with X_PJ a rigid transform in the parent link frame and axis_i a unit vector in the joint frame
+// (Rot is the identity for a fixed joint). The core's forward kinematics must equal this.
+
+enum class JointKind { fixed, revolute };
+
+/// A contact sphere on a link: centre in the link frame, radius.
+struct ContactSphereSpec {
+  Eigen::Vector3d center_L = Eigen::Vector3d::Zero();
+  double radius = 0;
+};
+
+struct LinkSpec {
+  std::string name;
+  int parent = -1;                                    ///< index of the parent link; -1 for the root
+  JointKind joint = JointKind::fixed;                 ///< the joint to the parent (ignored for the root)
+  Pose X_PJ;                                          ///< joint frame in the parent link frame (ignored for the root)
+  Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  ///< unit rotation axis in the joint frame
+  double q_min = 0, q_max = 0;                        ///< joint limits, rad (stored; the servo enforces them)
+  double max_effort = 0;                              ///< N m (stored; the servo enforces it)
+  MassSpec mass;                                      ///< in the link frame
+  std::vector<ContactSphereSpec> spheres;
+  int body_part = -1;  ///< the core's body-part id, copied into contact records
+  /// Links with the same non-negative group never collide with each other (one hand's fingers
+  /// and palm, say). Parent and child never collide whatever their groups.
+  int group = -1;
+};
+
+struct RobotSpec {
+  Pose X_W0;                    ///< the root link in the world
+  std::vector<LinkSpec> links;  ///< topologically ordered: parent(i) < i; may be empty (no robot)
+};
+
+// ---- the object ----
+
+enum class PrimitiveKind { sphere, box, cylinder };
+
+/// One primitive of an object, as the core gives it: centred on its own frame P, a cylinder's
+/// axis is P's z axis.
+struct PrimitiveSpec {
+  PrimitiveKind kind = PrimitiveKind::sphere;
+  double radius = 0;                                       ///< sphere, cylinder
+  double half_length = 0;                                  ///< cylinder, along P's z
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  ///< box
+  Pose X_OP;                                               ///< the primitive in the object body frame O
+};
+
+/// A rigid object of primitives: one body, one contact surface per primitive. Boxes and
+/// cylinders become triangle meshes (Simbody's cylinder is infinite and its brick makes no force
+/// against spheres or bricks); spheres stay analytic.
+struct ObjectSpec {
+  std::vector<PrimitiveSpec> primitives;  ///< empty: no object
+  MassSpec mass;                          ///< in the object frame O
+};
+
+/// A static obstacle welded to the world (a cradle, a wall): an object that never moves.
+struct FixtureSpec {
+  ObjectSpec shape;
+  Pose X_WF;
+};
+
+/// Material of one side of a contact, Simbody's ContactMaterial.
+struct MaterialSpec {
+  double stiffness = 1e6;   ///< Pa: elastic foundation modulus (meshes), Hertz modulus (spheres)
+  double dissipation = 10;  ///< s/m, Hunt-Crossley
+  double static_friction = 0.75;
+  double dynamic_friction = 0.5;
+  double viscous_friction = 0;
+};
+
+struct WorldSettings {
+  bool gravity = true;  ///< -9.81 m/s^2 along world z; switchable later
+  double g = 9.81;
+  bool table = true;                  ///< the table top at z = 0; switchable later (7.5)
+  double transition_velocity = 1e-4;  ///< m/s; Simbody's default 0.01 makes loaded contacts creep
+  MaterialSpec object_material{};     ///< objects and fixtures
+  MaterialSpec robot_material{};
+  MaterialSpec table_material{1e8, 10, 0.75, 0.5, 0};
+  double mesh_thickness = 0.01;         ///< m, elastic foundation layer of object meshes
+  double max_mesh_edge = 0.002;         ///< m, longest triangle edge of an object mesh
+  double accuracy = 1e-3;               ///< CPodes BDF/Newton
+  int internal_step_limit = 100000000;  ///< CPodes' default of 500 ends stepTo early
+  std::vector<FixtureSpec> fixtures;    ///< static obstacles
+};
+
+/// What touches what in a contact record.
+enum class ContactKind {
+  object_table,    ///< the object and the table top
+  object_link,     ///< the object and a robot link
+  object_fixture,  ///< the object and a fixture
+  link_link,       ///< two robot links (self contact)
+  link_fixture,    ///< a robot link and a fixture
+  other            ///< anything else (a fixture on the table)
+};
+
+/// One active contact with a force. "Part" is the robot link, the table (world frame) or the
+/// fixture. For a link-link contact the first link plays the object's role.
+struct ContactRecord {
+  ContactKind kind = ContactKind::other;
+  int link = -1;       ///< robot link index (object_link, link_fixture; the second link of link_link)
+  int link2 = -1;      ///< link_link: the first link
+  int body_part = -1;  ///< body part of `link`
+  int fixture = -1;    ///< fixture index
+  int primitive = -1;  ///< object primitive index (object_*), sphere index on link2 (link_link)
+  int sphere = -1;     ///< contact sphere index on `link`
+  /// Point on the object's surface, object frame (link_link: on link2, link_fixture: on the link, in its frame)
+  Eigen::Vector3d p_O = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_P = Eigen::Vector3d::Zero();  ///< point on the part's surface, part frame
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< the contact point (centre of pressure), world
+  Eigen::Vector3d n_W = Eigen::Vector3d::Zero();  ///< unit normal, world, out of the object toward the part
+  double depth = 0;                               ///< m, largest overlap of the undeformed surfaces
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< force on the object by the part, world, at p_W
+  double force = 0;                               ///< |f_W|, N
+};
+
+/// The simulated world, built once: robot, object, table, fixtures; CPodes integrator.
+/// A pImpl handle: copying is not allowed, moving is.
+class World {
+ public:
+  World(const RobotSpec& robot, const ObjectSpec& object, const WorldSettings& settings);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  int num_links() const;
+  bool has_object() const;
+  /// Index of the configuration entry of link i, -1 for fixed joints and the root.
+  int q_index(int link) const;
+  int num_q() const;  ///< one per revolute joint, in link order
+
+  /// Time 0, joint angles q (num_q entries), object pose X_WO, everything at rest.
+  void reset(const Eigen::VectorXd& q, const Pose& X_WO);
+  void set_gravity(bool on);
+  void set_table(bool on);
+  bool gravity() const;
+  bool table() const;
+
+  /// Integrates to time t_end (no-op if already there). Returns the integrator steps taken.
+  int step_to(double t_end);
+  double time() const;
+
+  Eigen::VectorXd q() const;
+  Pose link_pose(int link) const;                   ///< X_WL
+  Pose object_pose() const;                         ///< X_WO
+  Eigen::Vector3d object_angular_velocity() const;  ///< world
+  Eigen::Vector3d object_velocity() const;          ///< of the object frame origin, world
+  std::vector<ContactRecord> contacts() const;      ///< active contacts with their forces now
+
+  /// Triangles of the object's contact meshes and their longest edge (m), for checks.
+  int object_mesh_faces() const;
+  double object_mesh_max_edge() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace wbgrasp::simbody::bridge

@@ -1,0 +1,470 @@
+// C++17 translation unit: the robot, the object, the table and fixtures as one Simbody system
+// (see ../bridge.hpp for why this is C++17, and prototypes/simbody-contact/FINDINGS.md for the
+// measured choices: meshes for objects, analytic spheres for the robot, CPodes, vt = 1e-4).
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "world_backend.hpp"
+
+namespace wbgrasp::simbody::bridge {
+namespace {
+using namespace SimTK;
+using detail::from_simtk;
+using detail::to_simtk;
+
+/// Who owns a contact surface.
+enum class Owner { table, link, object, fixture };
+
+struct SurfaceOwner {
+  Owner owner = Owner::table;
+  int index = -1;  ///< link or fixture index
+  int sub = -1;    ///< sphere index on the link, primitive index on the object or fixture
+};
+
+/// The table top: ContactGeometry::HalfSpace fills x > 0 with outward normal -x; turning it by
+/// +90 degrees about y sends -x to +z, so the body's space z < 0 is the table.
+Transform table_surface_frame() { return {Rotation(Pi / 2, YAxis), Vec3(0)}; }
+
+/// Where the table body sits when the table is "removed": far enough below that nothing falling
+/// reaches it within a simulation (45 s of free fall).
+constexpr double kTableAway = -1e4;
+
+ContactMaterial material(const MaterialSpec& m) {
+  return {m.stiffness, m.dissipation, m.static_friction, m.dynamic_friction, m.viscous_friction};
+}
+
+MassProperties mass_properties(const MassSpec& m) {
+  const Vec3 com = to_simtk(m.com);
+  Mat33 I;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) I(i, j) = m.inertia_com(i, j);
+  return {m.mass, com, Inertia(I).shiftFromMassCenter(com, m.mass)};
+}
+
+/// A rotation R_a whose z column is the unit joint axis, so Rot(axis, q) = R_a Rz(q) R_a^T.
+Rotation axis_to_z(const Eigen::Vector3d& axis) { return Rotation(UnitVec3(to_simtk(axis)), ZAxis); }
+}  // namespace
+
+struct World::Impl {
+  RobotSpec robot;
+  ObjectSpec object;
+  WorldSettings settings;
+
+  MultibodySystem system;
+  SimbodyMatterSubsystem matter;
+  GeneralForceSubsystem forces;
+  ContactTrackerSubsystem tracker;
+  CompliantContactSubsystem contact;
+  Force::Gravity gravity;
+
+  std::vector<MobilizedBody> links;
+  std::vector<int> q_of_link;  // -1 for fixed joints and the root
+  int num_q = 0;
+  MobilizedBody::Free object_body;
+  bool has_object = false;
+  MobilizedBody::Slider table_body;
+  std::vector<MobilizedBody> fixtures;
+  int object_faces = 0;
+  double object_max_edge = 0;
+
+  // surfaces as added (body, ordinal on the body, owner); mapped to ContactSurfaceIndex after topology
+  struct Added {
+    MobilizedBodyIndex body;
+    int ordinal;
+    SurfaceOwner owner;
+  };
+  std::vector<Added> added;
+  std::vector<SurfaceOwner> owners;  // by ContactSurfaceIndex
+
+  std::unique_ptr<CPodesIntegrator> integ;
+
+  Impl(const RobotSpec& r, const ObjectSpec& o, const WorldSettings& s)
+      : robot(r), object(o), settings(s), matter(system), forces(system), tracker(system), contact(system, tracker) {
+    gravity = Force::Gravity(forces, matter, -ZAxis, settings.g);
+    contact.setTransitionVelocity(settings.transition_velocity);
+    build();
+  }
+
+  void add_primitives(Body::Rigid& body, const ObjectSpec& shape, const ContactMaterial& mat,
+                      const std::vector<ContactCliqueId>& cliques, Owner owner, int index, bool count_faces,
+                      std::vector<std::pair<int, SurfaceOwner>>& out) {
+    for (int k = 0; k < static_cast<int>(shape.primitives.size()); ++k) {
+      const PrimitiveSpec& p = shape.primitives[k];
+      ContactSurface surface;
+      switch (p.kind) {
+        case PrimitiveKind::sphere:
+          if (!(p.radius > 0)) throw std::invalid_argument("object sphere: radius must be positive");
+          surface = ContactSurface(ContactGeometry::Sphere(p.radius), mat);
+          break;
+        case PrimitiveKind::box: {
+          if (!(p.half_extents.minCoeff() > 0))
+            throw std::invalid_argument("object box: half extents must be positive");
+          ContactGeometry::TriangleMesh m = detail::brick_mesh(to_simtk(p.half_extents), settings.max_mesh_edge);
+          if (count_faces) note_mesh(m);
+          surface = ContactSurface(m, mat, settings.mesh_thickness);
+          break;
+        }
+        case PrimitiveKind::cylinder: {
+          if (!(p.radius > 0 && p.half_length > 0))
+            throw std::invalid_argument("object cylinder: radius and half length must be positive");
+          ContactGeometry::TriangleMesh m = detail::cylinder_mesh(p.radius, p.half_length, settings.max_mesh_edge);
+          if (count_faces) note_mesh(m);
+          surface = ContactSurface(m, mat, settings.mesh_thickness);
+          break;
+        }
+      }
+      for (ContactCliqueId c : cliques) surface.joinClique(c);
+      const int ordinal = body.addContactSurface(to_simtk(p.X_OP), surface);
+      out.push_back({ordinal, SurfaceOwner{owner, index, k}});
+    }
+  }
+
+  void note_mesh(const ContactGeometry::TriangleMesh& m) {
+    object_faces += m.getNumFaces();
+    object_max_edge = std::max(object_max_edge, detail::max_triangle_edge(m));
+  }
+
+  void record(const MobilizedBody& mb, const std::vector<std::pair<int, SurfaceOwner>>& surfaces) {
+    for (const auto& [ordinal, owner] : surfaces) added.push_back({mb.getMobilizedBodyIndex(), ordinal, owner});
+  }
+
+  void build() {
+    const ContactMaterial object_mat = material(settings.object_material);
+    const ContactMaterial robot_mat = material(settings.robot_material);
+    // Cliques switch contact off between their members.
+    // A surface that shares any clique with another never touches it. One clique for all robot
+    // links and the table would switch self contact off too, so each link shares a clique of its
+    // own with the table.
+    const int n = static_cast<int>(robot.links.size());
+    std::vector<ContactCliqueId> link_vs_table(n);
+    for (ContactCliqueId& c : link_vs_table) c = ContactSurface::createNewContactClique();
+    const ContactCliqueId immovable = ContactSurface::createNewContactClique();  // table, fixtures, welded links
+
+    // ---- table: a half-space on a body that slides along world z, locked at 0 (on) or far below (off)
+    {
+      Body::Rigid body(MassProperties(1, Vec3(0), UnitInertia(1)));
+      ContactSurface top(ContactGeometry::HalfSpace(), material(settings.table_material));
+      top.joinClique(immovable);
+      for (ContactCliqueId c : link_vs_table) top.joinClique(c);
+      const int ordinal = body.addContactSurface(table_surface_frame(), top);
+      const Rotation x_to_z(-Pi / 2, YAxis);  // the slider moves along its frames' x axis
+      table_body = MobilizedBody::Slider(matter.Ground(), Transform(x_to_z), body, Transform(x_to_z));
+      record(table_body, {{ordinal, SurfaceOwner{Owner::table, -1, 0}}});
+    }
+
+    // ---- robot
+    std::vector<ContactCliqueId> joint_clique(n);  // clique of link i and its parent
+    std::vector<std::vector<int>> children(n);
+    std::vector<bool> welded_to_ground(n, false);
+    for (int i = 0; i < n; ++i) {
+      const LinkSpec& L = robot.links[i];
+      if (i == 0 && L.parent != -1) throw std::invalid_argument("robot: link 0 is the root and has no parent");
+      if (i > 0 && (L.parent < 0 || L.parent >= i))
+        throw std::invalid_argument("robot: link " + std::to_string(i) + " (" + L.name + ") needs a parent below it");
+      if (i > 0) {
+        children[L.parent].push_back(i);
+        joint_clique[i] = ContactSurface::createNewContactClique();
+      }
+      welded_to_ground[i] = i == 0 || (L.joint == JointKind::fixed && welded_to_ground[L.parent]);
+    }
+    std::vector<std::pair<int, ContactCliqueId>> group_cliques;
+    auto group_clique = [&](int g) {
+      for (const auto& [id, c] : group_cliques)
+        if (id == g) return c;
+      group_cliques.push_back({g, ContactSurface::createNewContactClique()});
+      return group_cliques.back().second;
+    };
+
+    q_of_link.assign(n, -1);
+    for (int i = 0; i < n; ++i) {
+      const LinkSpec& L = robot.links[i];
+      const bool revolute = i > 0 && L.joint == JointKind::revolute;
+      if (revolute && !(L.mass.mass > 0))
+        throw std::invalid_argument("robot: link " + std::to_string(i) + " (" + L.name +
+                                    ") is on a revolute joint and needs a positive mass");
+      Body::Rigid body(mass_properties(L.mass));
+      std::vector<ContactCliqueId> cliques{link_vs_table[i]};
+      if (i > 0) cliques.push_back(joint_clique[i]);
+      for (int c : children[i]) cliques.push_back(joint_clique[c]);
+      if (L.group >= 0) cliques.push_back(group_clique(L.group));
+      if (welded_to_ground[i]) cliques.push_back(immovable);
+      std::vector<std::pair<int, SurfaceOwner>> surfaces;
+      for (int k = 0; k < static_cast<int>(L.spheres.size()); ++k) {
+        const ContactSphereSpec& sp = L.spheres[k];
+        if (!(sp.radius > 0)) throw std::invalid_argument("robot: link " + L.name + ": sphere radius must be positive");
+        ContactSurface surface(ContactGeometry::Sphere(sp.radius), robot_mat);
+        for (ContactCliqueId c : cliques) surface.joinClique(c);
+        surfaces.push_back(
+            {body.addContactSurface(Transform(to_simtk(sp.center_L)), surface), SurfaceOwner{Owner::link, i, k}});
+      }
+      MobilizedBody mb;
+      if (i == 0) {
+        mb = MobilizedBody::Weld(matter.Ground(), to_simtk(robot.X_W0), body, Transform());
+      } else if (!revolute) {
+        mb = MobilizedBody::Weld(links[L.parent], to_simtk(L.X_PJ), body, Transform());
+      } else {
+        // Pin turns about z of its frames: X_PB = X_PJ R_a Rz(q) R_a^T = X_PJ Rot(axis, q), R_a z = axis.
+        if (std::abs(L.axis_J.norm() - 1) > 1e-9)
+          throw std::invalid_argument("robot: link " + L.name + ": joint axis must be a unit vector");
+        const Rotation R_a = axis_to_z(L.axis_J);
+        mb = MobilizedBody::Pin(links[L.parent], to_simtk(L.X_PJ) * Transform(R_a), body, Transform(R_a));
+        q_of_link[i] = num_q++;
+      }
+      links.push_back(mb);
+      record(mb, surfaces);
+    }
+
+    // ---- fixtures, welded to the world
+    for (int f = 0; f < static_cast<int>(settings.fixtures.size()); ++f) {
+      const FixtureSpec& fx = settings.fixtures[f];
+      MassSpec m = fx.shape.mass;
+      if (!(m.mass > 0)) m = MassSpec{1, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()};
+      Body::Rigid body(mass_properties(m));
+      std::vector<std::pair<int, SurfaceOwner>> surfaces;
+      add_primitives(body, fx.shape, object_mat, {immovable, ContactSurface::createNewContactClique()}, Owner::fixture,
+                     f, false, surfaces);
+      fixtures.push_back(MobilizedBody::Weld(matter.Ground(), to_simtk(fx.X_WF), body, Transform()));
+      record(fixtures.back(), surfaces);
+    }
+
+    // ---- the object, a free body
+    if (!object.primitives.empty()) {
+      if (!(object.mass.mass > 0)) throw std::invalid_argument("object: mass must be positive");
+      Body::Rigid body(mass_properties(object.mass));
+      std::vector<std::pair<int, SurfaceOwner>> surfaces;
+      add_primitives(body, object, object_mat, {ContactSurface::createNewContactClique()}, Owner::object, 0, true,
+                     surfaces);
+      object_body = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
+      has_object = true;
+      record(object_body, surfaces);
+    }
+
+    State s = system.realizeTopology();
+    owners.assign(tracker.getNumSurfaces(), SurfaceOwner{});
+    for (const Added& a : added) owners[tracker.getContactSurfaceIndex(a.body, a.ordinal)] = a.owner;
+    system.realizeModel(s);
+    table_body.lockAt(s, settings.table ? 0.0 : kTableAway);
+    if (!settings.gravity) gravity.disable(s);
+
+    integ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
+    integ->setAccuracy(settings.accuracy);
+    integ->setInternalStepLimit(settings.internal_step_limit);
+    integ->setReturnEveryInternalStep(false);
+    integ->initialize(s);
+  }
+
+  /// Copies the integrator's state, lets `edit` change it, and restarts the integrator there.
+  template <class Edit>
+  void restart(Edit edit) {
+    State s = integ->getState();
+    edit(s);
+    integ->initialize(s);
+  }
+
+  const State& realized(Stage stage) const {
+    const State& s = integ->getState();
+    system.realize(s, stage);
+    return s;
+  }
+
+  Transform part_frame(const SurfaceOwner& o, const State& s) const {
+    switch (o.owner) {
+      case Owner::table:
+        return Transform();  // the world frame (the table top is z = 0 of it)
+      case Owner::link:
+        return links[o.index].getBodyTransform(s);
+      case Owner::fixture:
+        return fixtures[o.index].getBodyTransform(s);
+      case Owner::object:
+        return object_body.getBodyTransform(s);
+    }
+    return Transform();
+  }
+
+  std::vector<ContactRecord> read_contacts() const {
+    const State& s = realized(Stage::Velocity);
+    std::vector<ContactRecord> out;
+    const ContactSnapshot& snap = tracker.getActiveContacts(s);
+    for (int c = 0; c < snap.getNumContacts(); ++c) {
+      const Contact& ct = snap.getContact(c);
+      const SurfaceOwner o1 = owners[ct.getSurface1()];
+      const SurfaceOwner o2 = owners[ct.getSurface2()];
+      // "first" plays the object's role: the object, else the lower-numbered link, else a link
+      bool first_is_1;
+      ContactRecord r;
+      auto is = [](const SurfaceOwner& o, Owner w) { return o.owner == w; };
+      if (is(o1, Owner::object) || is(o2, Owner::object)) {
+        first_is_1 = is(o1, Owner::object);
+        const SurfaceOwner& other = first_is_1 ? o2 : o1;
+        r.kind = other.owner == Owner::table  ? ContactKind::object_table
+                 : other.owner == Owner::link ? ContactKind::object_link
+                                              : ContactKind::object_fixture;
+      } else if (is(o1, Owner::link) && is(o2, Owner::link)) {
+        first_is_1 = o1.index < o2.index;
+        r.kind = ContactKind::link_link;
+      } else if (is(o1, Owner::link) || is(o2, Owner::link)) {
+        first_is_1 = is(o1, Owner::link);
+        const SurfaceOwner& other = first_is_1 ? o2 : o1;
+        r.kind = other.owner == Owner::fixture ? ContactKind::link_fixture : ContactKind::other;
+      } else {
+        first_is_1 = true;
+        r.kind = ContactKind::other;
+      }
+      const SurfaceOwner& first = first_is_1 ? o1 : o2;
+      const SurfaceOwner& part = first_is_1 ? o2 : o1;
+
+      ContactPatch patch;
+      if (!contact.calcContactPatchDetailsById(s, ct.getContactId(), patch)) continue;
+      const ContactForce& resultant = patch.getContactForce();
+      const Vec3 F2 = resultant.getForceOnSurface2()[1];
+      // normal from surface 1 into surface 2, weighted by each element's normal force
+      Vec3 n12(0);
+      double depth = 0;
+      for (int d = 0; d < patch.getNumDetails(); ++d) {
+        const ContactDetail& e = patch.getContactDetail(d);
+        const Vec3 n = e.getContactNormal();
+        n12 += std::max(0.0, static_cast<double>(dot(e.getForceOnSurface2(), n))) * n;
+        depth = std::max(depth, static_cast<double>(e.getDeformation()));
+      }
+      if (n12.norm() == 0) {
+        if (patch.getNumDetails() > 0)
+          n12 = patch.getContactDetail(0).getContactNormal().asVec3();
+        else if (F2.norm() > 0)
+          n12 = F2;
+        else
+          continue;
+      }
+      const UnitVec3 n_first(first_is_1 ? n12 : Vec3(-n12));  // out of the first body toward the part
+      const Vec3 f_first = first_is_1 ? Vec3(-F2) : F2;
+      const Vec3 p_W = resultant.getContactPoint();
+
+      r.p_W = from_simtk(p_W);
+      r.n_W = from_simtk(Vec3(n_first));
+      r.depth = depth;
+      r.f_W = from_simtk(f_first);
+      r.force = f_first.norm();
+      // undeformed surfaces overlap by `depth` along the normal, centred on the contact point
+      const Vec3 p_first_W = p_W + 0.5 * depth * n_first;
+      const Vec3 p_part_W = p_W - 0.5 * depth * n_first;
+      r.p_O = from_simtk(part_frame(first, s).shiftBaseStationToFrame(p_first_W));
+      r.p_P = from_simtk(part_frame(part, s).shiftBaseStationToFrame(p_part_W));
+      if (first.owner == Owner::object) r.primitive = first.sub;
+      if (r.kind == ContactKind::link_link) {
+        r.link2 = first.index;
+        r.primitive = first.sub;
+      }
+      if (part.owner == Owner::link) {
+        r.link = part.index;
+        r.sphere = part.sub;
+      } else if (first.owner == Owner::link && r.kind != ContactKind::link_link) {
+        r.link = first.index;  // link_fixture: the link is "first"
+        r.sphere = first.sub;
+      }
+      if (part.owner == Owner::fixture) r.fixture = part.index;
+      if (r.link >= 0) r.body_part = robot.links[r.link].body_part;
+      out.push_back(r);
+    }
+    return out;
+  }
+};
+
+World::World(const RobotSpec& robot, const ObjectSpec& object, const WorldSettings& settings)
+    : impl_(std::make_unique<Impl>(robot, object, settings)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+int World::num_links() const { return static_cast<int>(impl_->links.size()); }
+bool World::has_object() const { return impl_->has_object; }
+int World::q_index(int link) const { return impl_->q_of_link.at(link); }
+int World::num_q() const { return impl_->num_q; }
+
+void World::reset(const Eigen::VectorXd& q, const Pose& X_WO) {
+  if (q.size() != impl_->num_q)
+    throw std::invalid_argument("World::reset: " + std::to_string(q.size()) + " joint angles for " +
+                                std::to_string(impl_->num_q) + " revolute joints");
+  Impl& w = *impl_;
+  w.restart([&](State& s) {
+    s.setTime(0);
+    for (int i = 0; i < num_links(); ++i)
+      if (w.q_of_link[i] >= 0) w.links[i].setOneQ(s, MobilizerQIndex(0), q[w.q_of_link[i]]);
+    if (w.has_object) w.object_body.setQToFitTransform(s, to_simtk(X_WO));
+    // rest: every mobility's speed to zero (the locked table's too)
+    s.updU() = 0;
+  });
+}
+
+void World::set_gravity(bool on) {
+  impl_->settings.gravity = on;
+  impl_->restart([&](State& s) {
+    if (on)
+      impl_->gravity.enable(s);
+    else
+      impl_->gravity.disable(s);
+  });
+}
+
+void World::set_table(bool on) {
+  impl_->settings.table = on;
+  impl_->restart([&](State& s) { impl_->table_body.lockAt(s, on ? 0.0 : kTableAway); });
+}
+
+bool World::gravity() const { return impl_->settings.gravity; }
+bool World::table() const { return impl_->settings.table; }
+
+int World::step_to(double t_end) {
+  Integrator& integ = *impl_->integ;
+  const int steps0 = integ.getNumStepsTaken();
+  // stepTo may return early (the first call after initialize reports the start of the interval);
+  // loop until there, but not forever.
+  int stalled = 0;
+  while (integ.getTime() < t_end) {
+    const double before = integ.getTime();
+    integ.stepTo(t_end);
+    stalled = integ.getTime() > before ? 0 : stalled + 1;
+    if (stalled > 10)
+      throw std::runtime_error("World::step_to: the integrator made no progress at t = " + std::to_string(before) +
+                               " s (" + integ.getMethodName() + ")");
+  }
+  return integ.getNumStepsTaken() - steps0;
+}
+
+double World::time() const { return impl_->integ->getTime(); }
+
+Eigen::VectorXd World::q() const {
+  const State& s = impl_->integ->getState();
+  Eigen::VectorXd q(impl_->num_q);
+  for (int i = 0; i < num_links(); ++i)
+    if (impl_->q_of_link[i] >= 0) q[impl_->q_of_link[i]] = impl_->links[i].getOneQ(s, MobilizerQIndex(0));
+  return q;
+}
+
+Pose World::link_pose(int link) const {
+  return from_simtk(impl_->links.at(link).getBodyTransform(impl_->realized(Stage::Position)));
+}
+
+Pose World::object_pose() const {
+  if (!impl_->has_object) return {};
+  return from_simtk(impl_->object_body.getBodyTransform(impl_->realized(Stage::Position)));
+}
+
+Eigen::Vector3d World::object_angular_velocity() const {
+  if (!impl_->has_object) return Eigen::Vector3d::Zero();
+  return from_simtk(impl_->object_body.getBodyAngularVelocity(impl_->realized(Stage::Velocity)));
+}
+
+Eigen::Vector3d World::object_velocity() const {
+  if (!impl_->has_object) return Eigen::Vector3d::Zero();
+  return from_simtk(impl_->object_body.getBodyOriginVelocity(impl_->realized(Stage::Velocity)));
+}
+
+std::vector<ContactRecord> World::contacts() const { return impl_->read_contacts(); }
+
+int World::object_mesh_faces() const { return impl_->object_faces; }
+double World::object_mesh_max_edge() const { return impl_->object_max_edge; }
+
+}  // namespace wbgrasp::simbody::bridge

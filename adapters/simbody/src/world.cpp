@@ -1,0 +1,65 @@
+#include "wbgrasp/simbody/world.hpp"
+
+#include "bridge.hpp"
+
+namespace wbgrasp::simbody {
+namespace {
+RigidTransform<double> to_core(const bridge::Pose& X) { return {X.R, X.p}; }
+bridge::Pose to_bridge(const RigidTransform<double>& X) { return {X.R, X.p}; }
+
+ContactKind to_core(bridge::ContactKind k) {
+  switch (k) {
+    case bridge::ContactKind::object_table:
+      return ContactKind::object_table;
+    case bridge::ContactKind::object_link:
+      return ContactKind::object_link;
+    case bridge::ContactKind::object_fixture:
+      return ContactKind::object_fixture;
+    case bridge::ContactKind::link_link:
+      return ContactKind::link_link;
+    case bridge::ContactKind::link_fixture:
+      return ContactKind::link_fixture;
+    case bridge::ContactKind::other:
+      break;
+  }
+  return ContactKind::other;
+}
+}  // namespace
+
+World::World(const bridge::RobotSpec& robot, const bridge::ObjectSpec& object, const bridge::WorldSettings& settings)
+    : world_(std::make_unique<bridge::World>(robot, object, settings)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+int World::num_links() const { return world_->num_links(); }
+int World::num_q() const { return world_->num_q(); }
+bool World::has_object() const { return world_->has_object(); }
+
+void World::reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO) { world_->reset(q, to_bridge(X_WO)); }
+void World::set_gravity(bool on) { world_->set_gravity(on); }
+void World::set_table(bool on) { world_->set_table(on); }
+bool World::gravity() const { return world_->gravity(); }
+bool World::table() const { return world_->table(); }
+
+int World::step_to(double t_end) { return world_->step_to(t_end); }
+double World::time() const { return world_->time(); }
+
+Eigen::VectorXd World::q() const { return world_->q(); }
+RigidTransform<double> World::link_pose(int link) const { return to_core(world_->link_pose(link)); }
+RigidTransform<double> World::object_pose() const { return to_core(world_->object_pose()); }
+Vec3<double> World::object_velocity() const { return world_->object_velocity(); }
+Vec3<double> World::object_angular_velocity() const { return world_->object_angular_velocity(); }
+
+std::vector<ContactRecord> World::contacts() const {
+  std::vector<ContactRecord> out;
+  for (const bridge::ContactRecord& c : world_->contacts())
+    out.push_back({to_core(c.kind), c.link, c.link2, c.body_part, c.fixture, c.primitive, c.sphere, c.p_O, c.p_P, c.p_W,
+                   c.n_W, c.depth, c.f_W, c.force});
+  return out;
+}
+
+int World::object_mesh_faces() const { return world_->object_mesh_faces(); }
+double World::object_mesh_max_edge() const { return world_->object_mesh_max_edge(); }
+
+}  // namespace wbgrasp::simbody
