@@ -7,3 +7,4 @@
 #include "wbgrasp/io/json_text.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/result.hpp"
+#include "wbgrasp/io/robot_json.hpp"

@@ -3,6 +3,7 @@
 
 #include "bridge.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
+#include "wbgrasp/robot/robot_model.hpp"
 
 namespace wbgrasp::simbody::detail {
 
@@ -38,6 +39,35 @@ inline bridge::ObjectSpec to_object_spec(const PlacedObject& o) {
   }
   const MassProperties mp_O = o.mass_M.transformed(X_OM);
   spec.mass = {mp_O.mass, mp_O.com, mp_O.inertia};
+  return spec;
+}
+
+/// The robot as the adapter's kinematic tree: the same links, joints (X_PJ, axis, limits,
+/// effort), inertials and contact spheres, so that Simbody's body frames are the core's link
+/// frames. A hand's palm and finger links share one contact group (they never touch each other);
+/// every other pair of non-adjacent links may collide (arm against torso, hand against hand).
+inline bridge::RobotSpec to_robot_spec(const RobotModel& m) {
+  bridge::RobotSpec spec;
+  spec.X_W0 = to_bridge(m.joint(0).X_PJ);
+  for (int i = 0; i < m.link_count(); ++i) {
+    const auto& link = m.link(i);
+    const auto& joint = m.joint(i);
+    bridge::LinkSpec l;
+    l.name = link.name;
+    l.parent = joint.parent;
+    l.joint = joint.type == JointType::revolute ? bridge::JointKind::revolute : bridge::JointKind::fixed;
+    if (i > 0) l.X_PJ = to_bridge(joint.X_PJ);
+    l.axis_J = joint.axis;
+    l.q_min = joint.lower;
+    l.q_max = joint.upper;
+    l.max_effort = joint.effort;
+    l.mass = {link.inertial.mass, link.inertial.p_LCm, link.inertial.I_Cm};
+    for (const auto& s : link.spheres) l.spheres.push_back({s.p_LC, s.radius});
+    l.body_part = static_cast<int>(link.part);
+    if (link.part == BodyPart::left_hand) l.group = 0;
+    if (link.part == BodyPart::right_hand) l.group = 1;
+    spec.links.push_back(std::move(l));
+  }
   return spec;
 }
 

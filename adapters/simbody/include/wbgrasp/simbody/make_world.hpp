@@ -1,0 +1,23 @@
+// wbgrasp::simbody: the world built from the core's values (a robot model and a placed object).
+#pragma once
+
+#include "wbgrasp/geometry/placed_object.hpp"
+#include "wbgrasp/robot/robot_model.hpp"
+#include "wbgrasp/simbody/world.hpp"
+
+namespace wbgrasp::simbody {
+
+/// The switches and numbers of a world that users set; the rest are FINDINGS.md's measured values.
+struct WorldOptions {
+  bool gravity = true;
+  bool table = true;
+  double friction = 0.75;              ///< static, every contact (3.2.1)
+  double transition_velocity = 1e-4;   ///< m/s: Simbody's default 0.01 lets loaded contacts creep
+  double max_mesh_edge = 0.002;        ///< m, longest triangle edge of the object's meshes
+};
+
+/// The robot at its table with the object, its body frame the object frame O of 3.4.2, reset to
+/// the robot's neutral configuration and the object at its table pose.
+World make_world(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options = {});
+
+}  // namespace wbgrasp::simbody

@@ -1,0 +1,22 @@
+#include "wbgrasp/simbody/make_world.hpp"
+
+#include "bridge.hpp"
+#include "convert.hpp"
+
+namespace wbgrasp::simbody {
+
+World make_world(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options) {
+  bridge::WorldSettings settings;
+  settings.gravity = options.gravity;
+  settings.table = options.table;
+  settings.transition_velocity = options.transition_velocity;
+  settings.max_mesh_edge = options.max_mesh_edge;
+  settings.object_material.static_friction = options.friction;
+  settings.robot_material.static_friction = options.friction;
+  settings.table_material.static_friction = options.friction;
+  World world(detail::to_robot_spec(robot), detail::to_object_spec(object), settings);
+  world.reset(robot.neutral_configuration(), object.X_WO());
+  return world;
+}
+
+}  // namespace wbgrasp::simbody
