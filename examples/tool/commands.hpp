@@ -11,4 +11,7 @@ namespace wbgrasp::tool {
 /// `action` is set to the function that runs it and returns the exit code. (object_command.cpp)
 void add_object_command(CLI::App& app, std::function<int()>& action);
 
+/// Registers `world` and its subcommands (world_command.cpp).
+void add_world_command(CLI::App& app, std::function<int()>& action);
+
 }  // namespace wbgrasp::tool

@@ -40,6 +40,7 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<int()> action;
   add_object_command(app, action);
+  add_world_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

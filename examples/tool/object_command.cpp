@@ -29,6 +29,7 @@
 #include "wbgrasp/geometry/random_objects.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "commands.hpp"
+#include "common.hpp"
 
 namespace wbgrasp::tool {
 
@@ -37,23 +38,8 @@ namespace {
 namespace fs = std::filesystem;
 using io::Json;
 
-constexpr int exit_ok = 0;
-constexpr int exit_failed = 1;
-constexpr int exit_bad_input = 2;
-constexpr int exit_internal = 3;
-
 /// Largest --count accepted: guards against a slip of the finger filling the disk.
 constexpr int max_random_count = 1000000;
-
-void report(const std::string& message) { std::cerr << "wbgrasp: " << message << "\n"; }
-
-/// Flushes stdout; exit code 1 with a message if it could not be written (a closed pipe, a full disk).
-int finish_output() {
-  std::cout.flush();
-  if (std::cout) return exit_ok;
-  report("cannot write to standard output");
-  return exit_failed;
-}
 
 // ---- object info -------------------------------------------------------------------------------
 
@@ -61,8 +47,6 @@ struct InfoOptions {
   std::vector<std::string> files;
   bool json = false;
 };
-
-Json json_vec(const Vec3<double>& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 std::string shape_list(const ObjectModel& m) {
   std::string s;
@@ -103,15 +87,6 @@ Json info_json(const std::string& file, const PlacedObject& o) {
   j["description"] = o.model.description;
   return j;
 }
-
-/// A number for people: 6 significant digits, rounding noise below 1e-12 shown as 0.
-std::string num(double v) {
-  if (std::abs(v) < 1e-12) v = 0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-std::string vec(const Vec3<double>& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; }
 
 void print_info_text(const std::string& file, const PlacedObject& o) {
   const RigidTransform<double> X_WO = o.X_WO();

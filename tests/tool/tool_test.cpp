@@ -1,5 +1,7 @@
 // Runs the built wbgrasp binary (WBGRASP_TOOL) and checks its output files, stdout, stderr and exit codes.
 #include <doctest/doctest.h>
+
+#include "tool_runner.hpp"
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -14,69 +16,9 @@
 
 namespace fs = std::filesystem;
 
+using namespace wbgrasp::test;
+
 namespace {
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-/// A fresh empty directory under the system temp directory, removed at the end of the scope.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("wbgrasp_tool_test_" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
-
-/// Runs `wbgrasp args...` with stdout and stderr captured in files of `scratch`.
-Run run(const fs::path& scratch, const std::vector<std::string>& args) {
-  std::string cmd = quoted(WBGRASP_TOOL);
-  for (const std::string& a : args) cmd += " " + quoted(a);
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  cmd += " >" + quoted(out.string()) + " 2>" + quoted(err.string());
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-std::vector<std::string> entries(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 std::size_t line_count(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
