@@ -136,6 +136,22 @@ struct WorldSettings {
   double accuracy = 1e-3;               ///< CPodes BDF/Newton
   int internal_step_limit = 100000000;  ///< CPodes' default of 500 ends stepTo early
   std::vector<FixtureSpec> fixtures;    ///< static obstacles
+
+  // ---- the joint servo (3.3.1): tau = clamp(k_v (k_p (q_d - q) - u), -effort, effort)
+  double servo_k_p = 10;  ///< 1/s, desired speed per radian of error
+  /// rad/s: the speed error at which a joint reaches its full effort, so k_v = max_effort / this.
+  /// Small is the thesis's "as much force as necessary, up to the maximum" (ODE's motors); at
+  /// rest under a load tau the angle error is tau / (k_v k_p) = (tau / effort) (speed / k_p).
+  double servo_saturation_speed = 0.01;
+  /// Joint stops: beyond a limit a one-sided spring of this stiffness per newton metre of the
+  /// joint's effort (N m/rad per N m), Hunt-Crossley damped, pushes back without the effort cap.
+  double limit_stiffness = 1000;
+  double limit_dissipation = 1;  ///< s/rad, Hunt-Crossley: tau = -k d (1 + c d')
+
+  /// The contacts are looked at (contact events, grasp controllers) after every integrator step
+  /// and at the end of each step_to; while a grasp controller acts, also at least every
+  /// `event_interval` s of simulated time (the integrator stops on that grid). 0: no such grid.
+  double event_interval = 1e-3;
 };
 
 /// What touches what in a contact record.
@@ -166,6 +182,63 @@ struct ContactRecord {
   double depth = 0;                               ///< m, largest overlap of the undeformed surfaces
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< force on the object by the part, world, at p_W
   double force = 0;                               ///< |f_W|, N
+};
+
+// ---- the joint servo and the hand grasp controller (3.3) ----
+
+/// Servo gains of one joint: desired speed k_p (q_d - q), torque k_v (desired - actual speed).
+struct ServoGains {
+  double k_p = 0;  ///< 1/s
+  double k_v = 0;  ///< N m s/rad
+};
+
+/// One finger: the links of its bend joints, base first; the last is the tip link.
+struct FingerSpec {
+  std::vector<int> links;
+};
+
+/// A hand for the grasp controller (3.3.2): which joints it moves and how its preshape opens and closes.
+struct HandSpec {
+  std::vector<int> links;  ///< every revolute link the hand moves (the fingers' included)
+  Eigen::VectorXd open;    ///< the preshape's open angles, one per entry of `links`
+  Eigen::VectorXd closed;  ///< the preshape's closed angles (the fist it curls toward)
+  std::vector<FingerSpec> fingers;
+  double close_rate = 1.0;  ///< rad/s at which a curling joint's target moves toward `closed`
+  double low_force = 1.0;   ///< N, a finger's grip force at the low level (9.3)
+  double high_force = 3.0;  ///< N, at the high level
+  double force_gain = 0.5;  ///< rad/s per N: base joint target speed per newton of force error
+};
+
+enum class GraspForce { low, high };
+
+/// Where one finger of a grasping hand is.
+enum class FingerPhase {
+  idle,      ///< not grasping (preshaped, released or never commanded)
+  curling,   ///< joints moving toward closed; touching links hold
+  pressing,  ///< the tip touched: distal joints fixed, the base joint keeps the grip force
+  closed     ///< every joint reached `closed` without the tip touching
+};
+
+// ---- contact events (the object against the table, robot body parts and fixtures) ----
+
+/// A part that can touch the object: the table, a robot body part (LinkSpec::body_part) or a fixture.
+struct PartId {
+  ContactKind kind = ContactKind::other;  ///< object_table, object_link or object_fixture
+  int id = -1;                            ///< body part (object_link), fixture index (object_fixture), -1 (table)
+};
+
+/// A part that touches the object now, with the total force it exerts on it.
+struct PartTouch {
+  PartId part;
+  int contacts = 0;  ///< contact patches
+  double force = 0;  ///< N, |sum of the forces on the object by the part|
+};
+
+/// The object gained or lost contact with a part, seen at a sampling instant.
+struct ContactEvent {
+  double time = 0;  ///< s, the sampling instant at which the change was first seen
+  bool gained = true;
+  PartId part;
 };
 
 /// The simulated world, built once: robot, object, table, fixtures; CPodes integrator.
@@ -202,6 +275,41 @@ class World {
   Eigen::Vector3d object_angular_velocity() const;  ///< world
   Eigen::Vector3d object_velocity() const;          ///< of the object frame origin, world
   std::vector<ContactRecord> contacts() const;      ///< active contacts with their forces now
+
+  // ---- the joint servo (3.3.1); joints are numbered as q entries
+  /// Every joint's target now (a step; the servo's effort limit shapes the motion). Targets are
+  /// clamped into the joint limits. reset() sets the targets to the reset angles.
+  void set_joint_targets(const Eigen::VectorXd& q_d);
+  void set_joint_target(int joint, double q_d);
+  /// Targets that move linearly from the present ones to q_d in `seconds`, then stay.
+  void move_joints_to(const Eigen::VectorXd& q_d, double seconds);
+  Eigen::VectorXd joint_targets() const;  ///< now, as the servo uses them (clamped)
+  /// Every joint: k_p (1/s) and k_v = max_effort / saturation_speed (N m s/rad).
+  void set_servo_gains(double k_p, double saturation_speed);
+  void set_servo_gains(int joint, const ServoGains& gains);
+  ServoGains servo_gains(int joint) const;
+  Eigen::VectorXd servo_torques() const;  ///< N m, the servo's torque on every joint now (stops included)
+
+  // ---- hands (3.3.2)
+  /// Adds a hand; returns its index. Throws std::invalid_argument for links that are not revolute.
+  int add_hand(const HandSpec& hand);
+  /// Servo the hand to its open preshape (and stop any grasp).
+  void preshape(int hand);
+  /// Start a grasp: every finger curls from where its targets are toward the closed angles.
+  void grasp(int hand, GraspForce level);
+  /// Open back to the preshape.
+  void release(int hand);
+  std::vector<FingerPhase> finger_phases(int hand) const;
+  /// N, each finger's measured grip force (sum of |force| of its links' contacts with the object), last sample.
+  std::vector<double> finger_forces(int hand) const;
+
+  // ---- contact events
+  /// Every gain and loss since reset(), oldest first (not drained ones).
+  const std::vector<ContactEvent>& contact_events() const;
+  /// Returns the events since the last drain (or reset) and forgets them.
+  std::vector<ContactEvent> drain_contact_events();
+  /// The parts touching the object now, with their forces.
+  std::vector<PartTouch> touching_parts() const;
 
   /// Triangles of the object's contact meshes and their longest edge (m), for checks.
   int object_mesh_faces() const;

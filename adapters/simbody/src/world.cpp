@@ -24,6 +24,23 @@ ContactKind to_core(bridge::ContactKind k) {
   }
   return ContactKind::other;
 }
+
+PartId to_core(const bridge::PartId& p) { return {to_core(p.kind), p.id}; }
+ContactEvent to_core(const bridge::ContactEvent& e) { return {e.time, e.gained, to_core(e.part)}; }
+
+FingerPhase to_core(bridge::FingerPhase p) {
+  switch (p) {
+    case bridge::FingerPhase::curling:
+      return FingerPhase::curling;
+    case bridge::FingerPhase::pressing:
+      return FingerPhase::pressing;
+    case bridge::FingerPhase::closed:
+      return FingerPhase::closed;
+    case bridge::FingerPhase::idle:
+      break;
+  }
+  return FingerPhase::idle;
+}
 }  // namespace
 
 World::World(const bridge::RobotSpec& robot, const bridge::ObjectSpec& object, const bridge::WorldSettings& settings)
@@ -56,6 +73,49 @@ std::vector<ContactRecord> World::contacts() const {
   for (const bridge::ContactRecord& c : world_->contacts())
     out.push_back({to_core(c.kind), c.link, c.link2, c.body_part, c.fixture, c.primitive, c.sphere, c.p_O, c.p_P, c.p_W,
                    c.n_W, c.depth, c.f_W, c.force});
+  return out;
+}
+
+void World::set_joint_targets(const Eigen::VectorXd& q_d) { world_->set_joint_targets(q_d); }
+void World::set_joint_target(int joint, double q_d) { world_->set_joint_target(joint, q_d); }
+void World::move_joints_to(const Eigen::VectorXd& q_d, double seconds) { world_->move_joints_to(q_d, seconds); }
+Eigen::VectorXd World::joint_targets() const { return world_->joint_targets(); }
+void World::set_servo_gains(double k_p, double saturation_speed) { world_->set_servo_gains(k_p, saturation_speed); }
+void World::set_servo_gains(int joint, const ServoGains& gains) {
+  world_->set_servo_gains(joint, {gains.k_p, gains.k_v});
+}
+ServoGains World::servo_gains(int joint) const {
+  const bridge::ServoGains g = world_->servo_gains(joint);
+  return {g.k_p, g.k_v};
+}
+Eigen::VectorXd World::servo_torques() const { return world_->servo_torques(); }
+
+int World::add_hand(const bridge::HandSpec& hand) { return world_->add_hand(hand); }
+void World::preshape(int hand) { world_->preshape(hand); }
+void World::grasp(int hand, GraspForce level) {
+  world_->grasp(hand, level == GraspForce::high ? bridge::GraspForce::high : bridge::GraspForce::low);
+}
+void World::release(int hand) { world_->release(hand); }
+std::vector<FingerPhase> World::finger_phases(int hand) const {
+  std::vector<FingerPhase> out;
+  for (bridge::FingerPhase p : world_->finger_phases(hand)) out.push_back(to_core(p));
+  return out;
+}
+std::vector<double> World::finger_forces(int hand) const { return world_->finger_forces(hand); }
+
+std::vector<ContactEvent> World::contact_events() const {
+  std::vector<ContactEvent> out;
+  for (const bridge::ContactEvent& e : world_->contact_events()) out.push_back(to_core(e));
+  return out;
+}
+std::vector<ContactEvent> World::drain_contact_events() {
+  std::vector<ContactEvent> out;
+  for (const bridge::ContactEvent& e : world_->drain_contact_events()) out.push_back(to_core(e));
+  return out;
+}
+std::vector<PartTouch> World::touching_parts() const {
+  std::vector<PartTouch> out;
+  for (const bridge::PartTouch& p : world_->touching_parts()) out.push_back({to_core(p.part), p.contacts, p.force});
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "control.hpp"
 #include "world_backend.hpp"
 
 namespace wbgrasp::simbody::bridge {
@@ -47,6 +48,34 @@ MassProperties mass_properties(const MassSpec& m) {
 
 /// A rotation R_a whose z column is the unit joint axis, so Rot(axis, q) = R_a Rz(q) R_a^T.
 Rotation axis_to_z(const Eigen::Vector3d& axis) { return Rotation(UnitVec3(to_simtk(axis)), ZAxis); }
+
+/// The joint servos of 3.3.1 as one Simbody force element: a torque on every revolute mobility.
+/// The servos' targets live outside the State (the World owns them); whoever changes them
+/// discontinuously restarts the integrator with the Dynamics cache invalidated.
+class ServoForce : public Force::Custom::Implementation {
+ public:
+  ServoForce(const std::vector<detail::JointServo>* servos, const std::vector<MobilizedBody>* links)
+      : servos_(servos), links_(links) {}
+  void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobility_forces) const override {
+    const double t = s.getTime();
+    for (const detail::JointServo& j : *servos_) {
+      const MobilizedBody& mb = (*links_)[j.link];
+      const double q = mb.getOneQ(s, MobilizerQIndex(0));
+      const double u = mb.getOneU(s, MobilizerUIndex(0));
+      mb.applyOneMobilityForce(s, MobilizerUIndex(0), j.torque(t, q, u), mobility_forces);
+    }
+  }
+  Real calcPotentialEnergy(const State&) const override { return 0; }
+
+ private:
+  const std::vector<detail::JointServo>* servos_;
+  const std::vector<MobilizedBody>* links_;
+};
+
+bool part_less(const PartId& a, const PartId& b) {
+  return a.kind != b.kind ? static_cast<int>(a.kind) < static_cast<int>(b.kind) : a.id < b.id;
+}
+bool part_equal(const PartId& a, const PartId& b) { return a.kind == b.kind && a.id == b.id; }
 }  // namespace
 
 struct World::Impl {
@@ -81,6 +110,16 @@ struct World::Impl {
   std::vector<SurfaceOwner> owners;  // by ContactSurfaceIndex
 
   std::unique_ptr<CPodesIntegrator> integ;
+
+  // servo and hands (3.3)
+  std::vector<detail::JointServo> servos;  // by q index
+  std::vector<detail::HandController> hands;
+  // contact events: the parts touching the object at the last sample, and the events since reset
+  std::vector<PartId> touching;
+  std::vector<ContactEvent> events;
+  std::size_t drained = 0;
+  std::vector<char> link_touches;
+  std::vector<double> link_forces;
 
   Impl(const RobotSpec& r, const ObjectSpec& o, const WorldSettings& s)
       : robot(r), object(o), settings(s), matter(system), forces(system), tracker(system), contact(system, tracker) {
@@ -218,6 +257,25 @@ struct World::Impl {
       record(mb, surfaces);
     }
 
+    // ---- the servos, one per revolute joint
+    for (int i = 0; i < n; ++i) {
+      if (q_of_link[i] < 0) continue;
+      const LinkSpec& L = robot.links[i];
+      detail::JointServo j;
+      j.link = i;
+      j.limited = L.q_min < L.q_max;
+      j.q_min = L.q_min;
+      j.q_max = L.q_max;
+      j.effort = std::max(0.0, L.max_effort);
+      j.gains = {settings.servo_k_p, j.effort / settings.servo_saturation_speed};
+      j.limit_stiffness = settings.limit_stiffness * std::max(j.effort, 0.01);
+      j.limit_dissipation = settings.limit_dissipation;
+      servos.push_back(j);
+    }
+    if (!servos.empty()) Force::Custom(forces, new ServoForce(&servos, &links));
+    link_touches.assign(n, 0);
+    link_forces.assign(n, 0.0);
+
     // ---- fixtures, welded to the world
     for (int f = 0; f < static_cast<int>(settings.fixtures.size()); ++f) {
       const FixtureSpec& fx = settings.fixtures[f];
@@ -253,16 +311,104 @@ struct World::Impl {
     integ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
     integ->setAccuracy(settings.accuracy);
     integ->setInternalStepLimit(settings.internal_step_limit);
-    integ->setReturnEveryInternalStep(false);
+    // every internal step comes back to step_to, which reads the contacts of the realized state
+    // there for free (an interpolated state would need a fresh contact search: about 1 ms for a
+    // box on the table)
+    integ->setReturnEveryInternalStep(true);
     integ->initialize(s);
   }
 
   /// Copies the integrator's state, lets `edit` change it, and restarts the integrator there.
+  /// The servo targets live outside the State, so the Dynamics cache is invalidated every time.
   template <class Edit>
   void restart(Edit edit) {
     State s = integ->getState();
     edit(s);
+    s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
     integ->initialize(s);
+  }
+
+  bool controllers_active() const {
+    return std::any_of(hands.begin(), hands.end(), [](const detail::HandController& h) { return h.active(); });
+  }
+
+  /// Who the object touches in an active contact between surfaces a and b (kind other: not the object).
+  PartId object_part(const SurfaceOwner& a, const SurfaceOwner& b, int* link) const {
+    const bool a_obj = a.owner == Owner::object, b_obj = b.owner == Owner::object;
+    if (a_obj == b_obj) return {};
+    const SurfaceOwner& o = a_obj ? b : a;
+    switch (o.owner) {
+      case Owner::table:
+        return {ContactKind::object_table, -1};
+      case Owner::link:
+        *link = o.index;
+        return {ContactKind::object_link, robot.links[o.index].body_part};
+      case Owner::fixture:
+        return {ContactKind::object_fixture, o.index};
+      case Owner::object:
+        break;
+    }
+    return {};
+  }
+
+  /// One sampling instant: the touching parts and their gain and loss events, then the grasp
+  /// controllers. Restarts the integrator when a controller made a target jump.
+  void sample() {
+    const State& s = realized(Stage::Position);
+    const double t = s.getTime();
+    std::fill(link_touches.begin(), link_touches.end(), 0);
+    std::vector<PartId> now;
+    {
+      const ContactSnapshot& snap = tracker.getActiveContacts(s);
+      for (int c = 0; c < snap.getNumContacts(); ++c) {
+        const Contact& ct = snap.getContact(c);
+        int link = -1;
+        const PartId part = object_part(owners[ct.getSurface1()], owners[ct.getSurface2()], &link);
+        if (part.kind == ContactKind::other) continue;
+        if (link >= 0) link_touches[link] = 1;
+        now.push_back(part);
+      }
+    }
+    std::sort(now.begin(), now.end(), part_less);
+    now.erase(std::unique(now.begin(), now.end(), part_equal), now.end());
+    // both lists sorted: a merge finds what was gained and lost
+    std::size_t i = 0, k = 0;
+    while (i < touching.size() || k < now.size()) {
+      if (k == now.size() || (i < touching.size() && part_less(touching[i], now[k]))) {
+        events.push_back({t, false, touching[i++]});
+      } else if (i == touching.size() || part_less(now[k], touching[i])) {
+        events.push_back({t, true, now[k++]});
+      } else {
+        ++i;
+        ++k;
+      }
+    }
+    touching = std::move(now);
+
+    if (!controllers_active()) return;
+    const bool forces = std::any_of(hands.begin(), hands.end(), [](const auto& h) { return h.needs_forces(); });
+    if (forces) read_link_forces();
+    std::vector<double> q(num_q);
+    for (const detail::JointServo& j : servos) q[q_of_link[j.link]] = links[j.link].getOneQ(s, MobilizerQIndex(0));
+    detail::HandInputs in{t, &q, &link_touches, forces ? &link_forces : nullptr};
+    bool jumped = false;
+    for (detail::HandController& h : hands) jumped = h.update(in, servos) || jumped;
+    if (jumped) restart([](State&) {});
+  }
+
+  /// Per link, |force| summed over its contacts with the object, now.
+  void read_link_forces() {
+    std::fill(link_forces.begin(), link_forces.end(), 0.0);
+    const State& s = realized(Stage::Dynamics);
+    const ContactSnapshot& snap = tracker.getActiveContacts(s);
+    for (int i = 0; i < contact.getNumContactForces(s); ++i) {
+      const ContactForce& f = contact.getContactForce(s, i);
+      const Contact& ct = snap.getContactById(f.getContactId());
+      if (ct.isEmpty()) continue;
+      int link = -1;
+      object_part(owners[ct.getSurface1()], owners[ct.getSurface2()], &link);
+      if (link >= 0) link_forces[link] += f.getForceOnSurface2()[1].norm();
+    }
   }
 
   const State& realized(Stage stage) const {
@@ -396,6 +542,13 @@ void World::reset(const Eigen::VectorXd& q, const Pose& X_WO) {
     // rest: every mobility's speed to zero (the locked table's too)
     s.updU() = 0;
   });
+  // the servos hold the reset angles; hands stop; the event history starts again
+  for (detail::JointServo& j : w.servos) j.target.hold(q[w.q_of_link[j.link]], 0);
+  for (detail::HandController& h : w.hands) h.stop();
+  w.touching.clear();
+  w.events.clear();
+  w.drained = 0;
+  w.sample();
 }
 
 void World::set_gravity(bool on) {
@@ -417,20 +570,28 @@ bool World::gravity() const { return impl_->settings.gravity; }
 bool World::table() const { return impl_->settings.table; }
 
 int World::step_to(double t_end) {
-  Integrator& integ = *impl_->integ;
-  const int steps0 = integ.getNumStepsTaken();
+  Impl& w = *impl_;
+  const int steps0 = w.integ->getNumStepsTaken();
+  const double dt = w.settings.event_interval;
   // stepTo may return early (the first call after initialize reports the start of the interval);
-  // loop until there, but not forever.
+  // loop until there, but not forever. stepTo returns after every internal step, and the contacts
+  // are sampled there. While a grasp controller acts the integrator also stops on the grid k dt
+  // of simulated time, never stepping past it (the controller changes its targets there).
   int stalled = 0;
-  while (integ.getTime() < t_end) {
+  while (w.integ->getTime() < t_end) {
+    Integrator& integ = *w.integ;
     const double before = integ.getTime();
-    integ.stepTo(t_end);
+    const bool active = w.controllers_active();
+    double t_next = t_end;
+    if (active && dt > 0) t_next = std::min(t_end, (std::floor(before / dt + 1e-9) + 1) * dt);
+    integ.stepTo(t_next, active ? t_next : Infinity);
+    w.sample();
     stalled = integ.getTime() > before ? 0 : stalled + 1;
     if (stalled > 10)
       throw std::runtime_error("World::step_to: the integrator made no progress at t = " + std::to_string(before) +
                                " s (" + integ.getMethodName() + ")");
   }
-  return integ.getNumStepsTaken() - steps0;
+  return w.integ->getNumStepsTaken() - steps0;
 }
 
 double World::time() const { return impl_->integ->getTime(); }
@@ -463,6 +624,148 @@ Eigen::Vector3d World::object_velocity() const {
 }
 
 std::vector<ContactRecord> World::contacts() const { return impl_->read_contacts(); }
+
+// ---- the servo
+
+namespace {
+void check_joints(const Eigen::VectorXd& q_d, int num_q, const char* what) {
+  if (q_d.size() != num_q)
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(q_d.size()) + " targets for " +
+                                std::to_string(num_q) + " revolute joints");
+}
+}  // namespace
+
+void World::set_joint_targets(const Eigen::VectorXd& q_d) {
+  check_joints(q_d, impl_->num_q, "World::set_joint_targets");
+  const double t = time();
+  for (int j = 0; j < impl_->num_q; ++j) impl_->servos[j].target.hold(q_d[j], t);
+  impl_->restart([](State&) {});
+}
+
+void World::set_joint_target(int joint, double q_d) {
+  impl_->servos.at(joint).target.hold(q_d, time());
+  impl_->restart([](State&) {});
+}
+
+void World::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
+  check_joints(q_d, impl_->num_q, "World::move_joints_to");
+  if (!(seconds > 0)) return set_joint_targets(q_d);
+  const double t = time();
+  for (int j = 0; j < impl_->num_q; ++j) {
+    detail::JointTarget& target = impl_->servos[j].target;
+    const double speed = std::abs(q_d[j] - target.at(t)) / seconds;
+    if (speed > 0)
+      target.ramp(t, q_d[j], speed);
+    else
+      target.hold(q_d[j], t);
+  }
+  impl_->restart([](State&) {});
+}
+
+Eigen::VectorXd World::joint_targets() const {
+  Eigen::VectorXd q_d(impl_->num_q);
+  for (int j = 0; j < impl_->num_q; ++j) q_d[j] = impl_->servos[j].target_at(time());
+  return q_d;
+}
+
+void World::set_servo_gains(double k_p, double saturation_speed) {
+  if (!(k_p >= 0 && saturation_speed > 0))
+    throw std::invalid_argument("World::set_servo_gains: k_p >= 0 and saturation speed > 0 needed");
+  for (detail::JointServo& j : impl_->servos) j.gains = {k_p, j.effort / saturation_speed};
+  impl_->restart([](State&) {});
+}
+
+void World::set_servo_gains(int joint, const ServoGains& gains) {
+  impl_->servos.at(joint).gains = gains;
+  impl_->restart([](State&) {});
+}
+
+ServoGains World::servo_gains(int joint) const { return impl_->servos.at(joint).gains; }
+
+Eigen::VectorXd World::servo_torques() const {
+  const State& s = impl_->integ->getState();
+  Eigen::VectorXd tau(impl_->num_q);
+  for (int j = 0; j < impl_->num_q; ++j) {
+    const detail::JointServo& servo = impl_->servos[j];
+    const MobilizedBody& mb = impl_->links[servo.link];
+    tau[j] = servo.torque(s.getTime(), mb.getOneQ(s, MobilizerQIndex(0)), mb.getOneU(s, MobilizerUIndex(0)));
+  }
+  return tau;
+}
+
+// ---- hands
+
+int World::add_hand(const HandSpec& hand) {
+  std::vector<int> joints;
+  for (int link : hand.links) {
+    if (link < 0 || link >= num_links() || impl_->q_of_link[link] < 0)
+      throw std::invalid_argument("World::add_hand: link " + std::to_string(link) + " is not on a revolute joint");
+    joints.push_back(impl_->q_of_link[link]);
+  }
+  impl_->hands.emplace_back(hand, std::move(joints));
+  return static_cast<int>(impl_->hands.size()) - 1;
+}
+
+void World::preshape(int hand) {
+  impl_->hands.at(hand).preshape(time(), impl_->servos);
+  impl_->restart([](State&) {});
+}
+
+void World::grasp(int hand, GraspForce level) {
+  impl_->hands.at(hand).grasp(time(), level, impl_->servos);
+  impl_->restart([](State&) {});
+}
+
+void World::release(int hand) {
+  impl_->hands.at(hand).release(time(), impl_->servos);
+  impl_->restart([](State&) {});
+}
+
+std::vector<FingerPhase> World::finger_phases(int hand) const { return impl_->hands.at(hand).phases(); }
+std::vector<double> World::finger_forces(int hand) const { return impl_->hands.at(hand).finger_forces(); }
+
+// ---- contact events
+
+const std::vector<ContactEvent>& World::contact_events() const { return impl_->events; }
+
+std::vector<ContactEvent> World::drain_contact_events() {
+  std::vector<ContactEvent> out(impl_->events.begin() + static_cast<std::ptrdiff_t>(impl_->drained),
+                                impl_->events.end());
+  impl_->drained = impl_->events.size();
+  return out;
+}
+
+std::vector<PartTouch> World::touching_parts() const {
+  std::vector<PartTouch> out;
+  std::vector<Eigen::Vector3d> sums;
+  for (const ContactRecord& c : contacts()) {
+    PartId part;
+    switch (c.kind) {
+      case ContactKind::object_table:
+        part = {c.kind, -1};
+        break;
+      case ContactKind::object_link:
+        part = {c.kind, c.body_part};
+        break;
+      case ContactKind::object_fixture:
+        part = {c.kind, c.fixture};
+        break;
+      default:
+        continue;
+    }
+    std::size_t k = 0;
+    while (k < out.size() && !part_equal(out[k].part, part)) ++k;
+    if (k == out.size()) {
+      out.push_back({part, 0, 0});
+      sums.push_back(Eigen::Vector3d::Zero());
+    }
+    ++out[k].contacts;
+    sums[k] += c.f_W;
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].force = sums[k].norm();
+  std::sort(out.begin(), out.end(), [](const PartTouch& a, const PartTouch& b) { return part_less(a.part, b.part); });
+  return out;
+}
 
 int World::object_mesh_faces() const { return impl_->object_faces; }
 double World::object_mesh_max_edge() const { return impl_->object_max_edge; }

@@ -19,6 +19,7 @@ namespace bridge {
 struct RobotSpec;
 struct ObjectSpec;
 struct WorldSettings;
+struct HandSpec;
 class World;
 }  // namespace bridge
 
@@ -42,6 +43,48 @@ struct ContactRecord {
   double depth = 0;                         ///< overlap of the undeformed surfaces, m
   Vec3<double> f_W = Vec3<double>::Zero();  ///< force on the object, world, N
   double force = 0;                         ///< |f_W|, N
+};
+
+/// Servo gains of one joint (3.3.1): desired speed k_p (q_d - q), torque k_v (desired - actual speed).
+struct ServoGains {
+  double k_p = 0;  ///< 1/s
+  double k_v = 0;  ///< N m s/rad
+};
+
+/// The two grip force levels of a grasp (9.3), HandSpec::low_force and high_force.
+enum class GraspForce { low, high };
+
+/// Where one finger of a hand is in its grasp (3.3.2).
+enum class FingerPhase {
+  idle,      ///< not grasping (preshaped, released or never commanded)
+  curling,   ///< joints moving toward the closed preshape; a touching link and those proximal to it hold
+  pressing,  ///< the tip touched: the distal joints are fixed, the base joint keeps the grip force
+  closed     ///< nothing moves any more and the tip never touched
+};
+
+/// A part the object can touch: the table (id -1), a robot body part (id = LinkSpec::body_part)
+/// or a fixture (id = its index).
+struct PartId {
+  ContactKind kind = ContactKind::other;  ///< object_table, object_link or object_fixture
+  int id = -1;
+  friend bool operator==(const PartId&, const PartId&) = default;
+};
+
+/// A part touching the object now.
+struct PartTouch {
+  PartId part;
+  int contacts = 0;  ///< contact patches
+  double force = 0;  ///< N, magnitude of the summed force of the part on the object
+};
+
+/// The object gained or lost contact with a part.
+struct ContactEvent {
+  /// s: the sampling instant at which the change was first seen. Contacts are sampled every
+  /// WorldSettings::event_interval of simulated time (1 ms by default) during step_to, and at
+  /// reset; a touch shorter than that may be missed, and a time is late by up to one interval.
+  double time = 0;
+  bool gained = true;
+  PartId part;
 };
 
 /// The robot, one object, the table and any fixtures as one Simbody system with its integrator.
@@ -78,6 +121,52 @@ class World {
   [[nodiscard]] Vec3<double> object_velocity() const;              ///< of the object frame origin, world
   [[nodiscard]] Vec3<double> object_angular_velocity() const;      ///< world
   [[nodiscard]] std::vector<ContactRecord> contacts() const;       ///< active contacts with force, now
+
+  // ---- the joint servo (3.3.1). Joints are numbered as the entries of q.
+  // Every revolute joint is servoed: v_d = k_p (q_d - q), tau = clamp(k_v (v_d - u), -effort,
+  // effort), effort = LinkSpec::max_effort; k_v = effort / WorldSettings::servo_saturation_speed
+  // unless set. At rest under a load torque tau_l the angle error is tau_l / (k_v k_p): the
+  // "generalised spring" of 3.3.1, whose stiffness also sets how hard a target inside a surface
+  // presses, up to the effort. Targets are clamped into [q_min, q_max]; beyond a limit a stiff
+  // one-sided spring-damper, not capped by the effort, is the joint stop (LinkSpec limits with
+  // q_min >= q_max mean none). reset() makes the reset angles the targets.
+
+  /// Every joint's target, from now (a step: the effort limit shapes the motion).
+  void set_joint_targets(const Eigen::VectorXd& q_d);
+  void set_joint_target(int joint, double q_d);
+  /// Targets moving linearly from the present ones to q_d within `seconds`, then staying.
+  void move_joints_to(const Eigen::VectorXd& q_d, double seconds);
+  [[nodiscard]] Eigen::VectorXd joint_targets() const;  ///< now, clamped as the servo uses them
+  /// Every joint: k_p (1/s) and k_v = max_effort / saturation_speed (saturation speed in rad/s).
+  void set_servo_gains(double k_p, double saturation_speed);
+  void set_servo_gains(int joint, const ServoGains& gains);
+  [[nodiscard]] ServoGains servo_gains(int joint) const;
+  [[nodiscard]] Eigen::VectorXd servo_torques() const;  ///< N m on every joint now, joint stops included
+
+  // ---- hands (3.3.2). A hand drives the servo targets of its links.
+  /// Adds a hand described by `hand` (bridge::HandSpec); returns its index.
+  int add_hand(const bridge::HandSpec& hand);
+  /// Targets to the open preshape now; any grasp stops.
+  void preshape(int hand);
+  /// Every finger curls toward the closed preshape at HandSpec::close_rate. A link touching the
+  /// object holds its joint, and the joints proximal to it; the rest curl on. When the tip link
+  /// touches, every joint but the base one is fixed for this grasp and the base joint's target
+  /// moves at force_gain * (F_level - F) rad/s (at most close_rate), F the finger's measured
+  /// contact force: a proportional controller on the grip force. Updated at every contact sample.
+  void grasp(int hand, GraspForce level);
+  /// Opens back to the preshape at close_rate.
+  void release(int hand);
+  [[nodiscard]] std::vector<FingerPhase> finger_phases(int hand) const;
+  /// N per finger: the summed |force| of its links' contacts with the object at the last sample (while pressing).
+  [[nodiscard]] std::vector<double> finger_forces(int hand) const;
+
+  // ---- contact events (deliverable 6)
+  /// Every gain and loss of a touching part since reset(), oldest first.
+  [[nodiscard]] std::vector<ContactEvent> contact_events() const;
+  /// The events since the last drain (or reset); later drains return only newer ones.
+  std::vector<ContactEvent> drain_contact_events();
+  /// The parts touching the object now, with their forces.
+  [[nodiscard]] std::vector<PartTouch> touching_parts() const;
 
   [[nodiscard]] int object_mesh_faces() const;        ///< triangles of the object's meshes
   [[nodiscard]] double object_mesh_max_edge() const;  ///< their longest edge, m

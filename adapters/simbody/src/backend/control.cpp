@@ -1,0 +1,173 @@
+// C++17 translation unit (see ../bridge.hpp): the joint servo and the grasp controller of thesis 3.3.
+#include "control.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace wbgrasp::simbody::bridge::detail {
+
+double JointTarget::at(double t) const {
+  if (rate == 0) return base;
+  const double v = base + rate * (t - t0);
+  return (rate > 0 ? v >= goal : v <= goal) ? goal : v;
+}
+
+void JointTarget::hold(double value, double t) {
+  base = goal = value;
+  t0 = t;
+  rate = 0;
+}
+
+void JointTarget::ramp(double t, double to, double speed) {
+  const double now = at(t);
+  base = now;
+  t0 = t;
+  goal = to;
+  rate = to > now ? speed : to < now ? -speed : 0.0;
+}
+
+double JointServo::target_at(double t) const {
+  const double q_d = target.at(t);
+  return limited ? std::clamp(q_d, q_min, q_max) : q_d;
+}
+
+double JointServo::torque(double t, double q, double u) const {
+  const double v_d = gains.k_p * (target_at(t) - q);
+  double tau = std::clamp(gains.k_v * (v_d - u), -effort, effort);
+  if (limited) {
+    // one-sided Hunt-Crossley stop: it only ever pushes back into the range
+    if (q > q_max) tau -= std::max(0.0, limit_stiffness * (q - q_max) * (1 + limit_dissipation * u));
+    if (q < q_min) tau += std::max(0.0, limit_stiffness * (q_min - q) * (1 - limit_dissipation * u));
+  }
+  return tau;
+}
+
+HandController::HandController(const HandSpec& spec, std::vector<int> joint_of_entry)
+    : spec_(spec), joint_of_entry_(std::move(joint_of_entry)) {
+  const int n = static_cast<int>(spec_.links.size());
+  if (spec_.open.size() != n || spec_.closed.size() != n)
+    throw std::invalid_argument("HandSpec: open and closed need one angle per hand link (" + std::to_string(n) + ")");
+  if (!(spec_.close_rate > 0)) throw std::invalid_argument("HandSpec: close_rate must be positive");
+  finger_of_entry_.assign(n, -1);
+  for (int f = 0; f < static_cast<int>(spec_.fingers.size()); ++f) {
+    std::vector<int> entries;
+    if (spec_.fingers[f].links.empty())
+      throw std::invalid_argument("HandSpec: finger " + std::to_string(f) + " has no links");
+    for (int link : spec_.fingers[f].links) {
+      const auto it = std::find(spec_.links.begin(), spec_.links.end(), link);
+      if (it == spec_.links.end())
+        throw std::invalid_argument("HandSpec: finger " + std::to_string(f) + " link " + std::to_string(link) +
+                                    " is not among the hand's links");
+      const int e = static_cast<int>(it - spec_.links.begin());
+      if (finger_of_entry_[e] >= 0)
+        throw std::invalid_argument("HandSpec: link " + std::to_string(link) + " is in two fingers");
+      finger_of_entry_[e] = f;
+      entries.push_back(e);
+    }
+    finger_entries_.push_back(std::move(entries));
+  }
+  modes_.assign(n, JointMode::idle);
+  phases_.assign(spec_.fingers.size(), FingerPhase::idle);
+  finger_forces_.assign(spec_.fingers.size(), 0.0);
+}
+
+void HandController::stop() {
+  grasping_ = false;
+  std::fill(modes_.begin(), modes_.end(), JointMode::idle);
+  std::fill(phases_.begin(), phases_.end(), FingerPhase::idle);
+  std::fill(finger_forces_.begin(), finger_forces_.end(), 0.0);
+}
+
+void HandController::preshape(double t, std::vector<JointServo>& servos) {
+  stop();
+  for (std::size_t e = 0; e < spec_.links.size(); ++e) servos[joint_of_entry_[e]].target.hold(spec_.open[e], t);
+}
+
+void HandController::release(double t, std::vector<JointServo>& servos) {
+  stop();
+  for (std::size_t e = 0; e < spec_.links.size(); ++e)
+    servos[joint_of_entry_[e]].target.ramp(t, spec_.open[e], spec_.close_rate);
+}
+
+void HandController::grasp(double t, GraspForce level, std::vector<JointServo>& servos) {
+  stop();
+  grasping_ = true;
+  force_target_ = level == GraspForce::high ? spec_.high_force : spec_.low_force;
+  for (std::size_t e = 0; e < spec_.links.size(); ++e) {
+    servos[joint_of_entry_[e]].target.ramp(t, spec_.closed[e], spec_.close_rate);
+    modes_[e] = JointMode::curling;
+  }
+  std::fill(phases_.begin(), phases_.end(), FingerPhase::curling);
+}
+
+bool HandController::needs_forces() const {
+  return std::find(phases_.begin(), phases_.end(), FingerPhase::pressing) != phases_.end();
+}
+
+bool HandController::update(const HandInputs& in, std::vector<JointServo>& servos) {
+  if (!grasping_) return false;
+  bool jumped = false;
+  const std::vector<double>& q = *in.q;
+  auto touches = [&](int e) { return (*in.link_touches)[spec_.links[e]] != 0; };
+  auto hold_here = [&](int e) {  // the joint stops where it is
+    const int j = joint_of_entry_[e];
+    servos[j].target.hold(q[j], in.t);
+    modes_[e] = JointMode::held;
+    jumped = true;
+  };
+  // joints that reached the closed angles are done
+  for (std::size_t e = 0; e < modes_.size(); ++e) {
+    const JointTarget& target = servos[joint_of_entry_[e]].target;
+    if (modes_[e] == JointMode::curling && target.at(in.t) == target.goal) modes_[e] = JointMode::done;
+  }
+  // hand joints in no finger stop when their link touches
+  for (std::size_t e = 0; e < modes_.size(); ++e)
+    if (finger_of_entry_[e] < 0 && modes_[e] == JointMode::curling && touches(static_cast<int>(e)))
+      hold_here(static_cast<int>(e));
+
+  for (int f = 0; f < static_cast<int>(finger_entries_.size()); ++f) {
+    const std::vector<int>& es = finger_entries_[f];
+    const int n = static_cast<int>(es.size());
+    if (in.link_forces) {
+      double force = 0;
+      for (int e : es) force += (*in.link_forces)[spec_.links[e]];
+      finger_forces_[f] = force;
+    }
+    if (phases_[f] == FingerPhase::curling) {
+      if (touches(es[n - 1])) {
+        // the tip touched: the shape is set (every joint but the base fixed), the base presses
+        for (int k = 0; k < n; ++k) hold_here(es[k]);
+        modes_[es[0]] = JointMode::force;
+        phases_[f] = FingerPhase::pressing;
+      } else {
+        // a touching link stops, and so do the joints proximal to it; the rest curl on
+        for (int k = n - 2; k >= 0; --k) {
+          if (!touches(es[k])) continue;
+          for (int k2 = 0; k2 <= k; ++k2)
+            if (modes_[es[k2]] == JointMode::curling) hold_here(es[k2]);
+          break;
+        }
+        const bool moving = std::any_of(es.begin(), es.end(), [&](int e) { return modes_[e] == JointMode::curling; });
+        if (!moving) phases_[f] = FingerPhase::closed;
+      }
+    }
+    if (phases_[f] == FingerPhase::pressing && in.link_forces) {
+      // a proportional controller on the grip force sets the base joint's target speed; the target
+      // stays continuous, so this needs no restart
+      JointServo& base = servos[joint_of_entry_[es[0]]];
+      const double rate =
+          std::clamp(spec_.force_gain * (force_target_ - finger_forces_[f]), -spec_.close_rate, spec_.close_rate);
+      const double now = base.target.at(in.t);
+      base.target.base = now;
+      base.target.t0 = in.t;
+      base.target.rate = rate;
+      base.target.goal = rate > 0 ? (base.limited ? base.q_max : now + 10) : (base.limited ? base.q_min : now - 10);
+    }
+  }
+  return jumped;
+}
+
+}  // namespace wbgrasp::simbody::bridge::detail

@@ -1,0 +1,90 @@
+// wbgrasp::simbody, C++17 backend internals: the joint servo and the hand grasp controller of
+// thesis 3.3 as plain data and logic (no Simbody here; world.cpp applies the torques and feeds the
+// controllers the contacts it samples).
+#pragma once
+
+#include <vector>
+
+#include "../bridge.hpp"
+
+namespace wbgrasp::simbody::bridge::detail {
+
+/// A joint target that is piecewise linear in time: `base` at time `t0`, moving at `rate` (rad/s)
+/// until it reaches `goal`, then staying there. Continuous in time, so a servo that follows it
+/// exerts a continuous torque and the integrator need not restart when a rate changes.
+struct JointTarget {
+  double base = 0, t0 = 0, rate = 0, goal = 0;
+
+  [[nodiscard]] double at(double t) const;
+  /// Holds `value` from time t on.
+  void hold(double value, double t);
+  /// From the present value at time t, toward `to` at speed `speed` (> 0).
+  void ramp(double t, double to, double speed);
+};
+
+/// One revolute joint's servo (3.3.1): desired speed v_d = k_p (q_d - q), torque
+/// tau = clamp(k_v (v_d - u), -effort, effort), plus a one-sided joint stop beyond a limit.
+struct JointServo {
+  int link = -1;
+  double q_min = 0, q_max = 0;
+  bool limited = false;  ///< false when the spec's q_min >= q_max (no limits given)
+  double effort = 0;     ///< N m
+  ServoGains gains;
+  double limit_stiffness = 0;    ///< N m/rad
+  double limit_dissipation = 0;  ///< s/rad
+  JointTarget target;
+
+  /// The target at time t, clamped into the limits.
+  [[nodiscard]] double target_at(double t) const;
+  /// N m at time t for angle q (rad) and speed u (rad/s).
+  [[nodiscard]] double torque(double t, double q, double u) const;
+};
+
+/// What the controller sees of the world at a sampling instant.
+struct HandInputs {
+  double t = 0;
+  const std::vector<double>* q = nullptr;            ///< every joint's angle, by q index
+  const std::vector<char>* link_touches = nullptr;   ///< by link: does it touch the object
+  const std::vector<double>* link_forces = nullptr;  ///< by link: N on the object (only when asked)
+};
+
+/// The hand grasp controller of 3.3.2 for one hand. It drives the hand's servo targets.
+class HandController {
+ public:
+  /// `joint_of_entry`: the q index of each entry of spec.links.
+  HandController(const HandSpec& spec, std::vector<int> joint_of_entry);
+
+  void preshape(double t, std::vector<JointServo>& servos);
+  void grasp(double t, GraspForce level, std::vector<JointServo>& servos);
+  void release(double t, std::vector<JointServo>& servos);
+  /// Stops all control (reset): every finger idle, the targets left to the caller.
+  void stop();
+
+  /// Whether update() has work to do at each sample.
+  [[nodiscard]] bool active() const { return grasping_; }
+  /// Whether update() needs the links' contact forces (a finger is pressing).
+  [[nodiscard]] bool needs_forces() const;
+
+  /// One sampling instant. Returns true when a target jumped (the integrator must restart).
+  bool update(const HandInputs& in, std::vector<JointServo>& servos);
+
+  [[nodiscard]] const std::vector<FingerPhase>& phases() const { return phases_; }
+  [[nodiscard]] const std::vector<double>& finger_forces() const { return finger_forces_; }
+
+ private:
+  enum class JointMode { idle, curling, held, force, done };
+  /// The spec entry of a finger's k-th joint.
+  [[nodiscard]] int entry(int finger, int k) const { return finger_entries_[finger][k]; }
+
+  HandSpec spec_;
+  std::vector<int> joint_of_entry_;
+  std::vector<std::vector<int>> finger_entries_;  ///< per finger, the spec entries of its links, base first
+  std::vector<int> finger_of_entry_;              ///< -1 for hand joints in no finger
+  std::vector<JointMode> modes_;                  ///< per entry
+  std::vector<FingerPhase> phases_;
+  std::vector<double> finger_forces_;
+  bool grasping_ = false;
+  double force_target_ = 0;
+};
+
+}  // namespace wbgrasp::simbody::bridge::detail
