@@ -11,10 +11,10 @@
 
 namespace wbgrasp::tool {
 
-inline constexpr int exit_ok = 0;        ///< success
-inline constexpr int exit_failed = 1;    ///< the job ran and did not succeed
-inline constexpr int exit_bad_input = 2; ///< bad input or usage
-inline constexpr int exit_internal = 3;  ///< an error nobody expected
+inline constexpr int exit_ok = 0;         ///< success
+inline constexpr int exit_failed = 1;     ///< the job ran and did not succeed
+inline constexpr int exit_bad_input = 2;  ///< bad input or usage
+inline constexpr int exit_internal = 3;   ///< an error nobody expected
 
 /// One line on stderr: "wbgrasp: <message>".
 inline void report(const std::string& message) { std::cerr << "wbgrasp: " << message << "\n"; }
@@ -36,8 +36,6 @@ inline std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
-inline std::string vec(const Vec3<double>& v) {
-  return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")";
-}
+inline std::string vec(const Vec3<double>& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; }
 
 }  // namespace wbgrasp::tool

@@ -25,11 +25,11 @@
 #include <system_error>
 #include <vector>
 
+#include "commands.hpp"
+#include "common.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/geometry/random_objects.hpp"
 #include "wbgrasp/io/object_json.hpp"
-#include "commands.hpp"
-#include "common.hpp"
 
 namespace wbgrasp::tool {
 

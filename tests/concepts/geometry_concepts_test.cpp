@@ -108,9 +108,9 @@ struct wbgrasp::shape_traits<user::Ellipsoid> : wbgrasp::convex_shape_traits_bas
 };
 
 namespace bad {
-struct NoMake {};       // point_traits without make
-struct NoSupport {};    // shape_traits without core_support
-struct IntScalar {};    // integer coordinates
+struct NoMake {};     // point_traits without make
+struct NoSupport {};  // shape_traits without core_support
+struct IntScalar {};  // integer coordinates
 }  // namespace bad
 template <>
 struct wbgrasp::point_traits<bad::NoMake> {

@@ -100,9 +100,14 @@ TEST_CASE("object_frame: always a right-handed orthonormal frame") {
     const int n = 1 + static_cast<int>(rng() % 3);
     for (int i = 0; i < n; ++i) {
       switch (rng() % 3) {
-        case 0: prims.push_back(Sphere{u(rng)}); break;
-        case 1: prims.push_back(Cylinder{u(rng), u(rng)}); break;
-        default: prims.push_back(Box{V(u(rng), u(rng), u(rng))});
+        case 0:
+          prims.push_back(Sphere{u(rng)});
+          break;
+        case 1:
+          prims.push_back(Cylinder{u(rng), u(rng)});
+          break;
+        default:
+          prims.push_back(Box{V(u(rng), u(rng), u(rng))});
       }
     }
     const Mat3<double> R = frame_W(make(prims, V(a(rng), a(rng), a(rng))));

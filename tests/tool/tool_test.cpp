@@ -1,8 +1,8 @@
 // Runs the built wbgrasp binary (WBGRASP_TOOL) and checks its output files, stdout, stderr and exit codes.
 #include <doctest/doctest.h>
 
-#include "tool_runner.hpp"
 #include <sys/wait.h>
+#include "tool_runner.hpp"
 
 #include <algorithm>
 #include <cstdlib>

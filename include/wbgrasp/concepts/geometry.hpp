@@ -42,40 +42,41 @@ using Mat3 = Eigen::Matrix<S, 3, 3>;
 /// A type adapted as a 3-D point: point_traits<P> names its scalar, reads coordinate i and
 /// builds a point from three coordinates.
 template <class P>
-concept Point3 = requires { typename point_traits<P>::scalar_type; } &&
-                 Scalar<typename point_traits<P>::scalar_type> &&
-                 requires(const P& p, typename point_traits<P>::scalar_type s) {
-                   { point_traits<P>::get(p, 0) } -> std::convertible_to<typename point_traits<P>::scalar_type>;
-                   { point_traits<P>::make(s, s, s) } -> std::same_as<P>;
-                 };
+concept Point3 = requires {
+  typename point_traits<P>::scalar_type;
+}
+&&Scalar<typename point_traits<P>::scalar_type>&& requires(const P& p, typename point_traits<P>::scalar_type s) {
+  { point_traits<P>::get(p, 0) } -> std::convertible_to<typename point_traits<P>::scalar_type>;
+  { point_traits<P>::make(s, s, s) } -> std::same_as<P>;
+};
 
 /// A type adapted as a 3-D rotation: converts to and from a 3x3 rotation matrix.
 template <class R>
-concept Rotation3 = requires { typename rotation_traits<R>::scalar_type; } &&
-                    Scalar<typename rotation_traits<R>::scalar_type> &&
-                    requires(const R& r, const Mat3<typename rotation_traits<R>::scalar_type>& m) {
-                      {
-                        rotation_traits<R>::to_matrix(r)
-                        } -> std::convertible_to<Mat3<typename rotation_traits<R>::scalar_type>>;
-                      { rotation_traits<R>::from_matrix(m) } -> std::same_as<R>;
-                    };
+concept Rotation3 = requires {
+  typename rotation_traits<R>::scalar_type;
+}
+&&Scalar<typename rotation_traits<R>::scalar_type>&& requires(const R& r,
+                                                              const Mat3<typename rotation_traits<R>::scalar_type>& m) {
+  { rotation_traits<R>::to_matrix(r) } -> std::convertible_to<Mat3<typename rotation_traits<R>::scalar_type>>;
+  { rotation_traits<R>::from_matrix(m) } -> std::same_as<R>;
+};
 
 /// A type adapted as a rigid transform X_AB: the pose of frame B in frame A, made of a
 /// rotation and a translation, that maps a point p_B to p_A = R p_B + t.
 template <class X>
-concept Transform3 =
-    requires {
-      typename transform_traits<X>::scalar_type;
-      typename transform_traits<X>::point_type;
-      typename transform_traits<X>::rotation_type;
-    } && Scalar<typename transform_traits<X>::scalar_type> &&
-    Point3<typename transform_traits<X>::point_type> && Rotation3<typename transform_traits<X>::rotation_type> &&
-    requires(const X& x, const typename transform_traits<X>::rotation_type& r,
-             const typename transform_traits<X>::point_type& p) {
-      { transform_traits<X>::rotation(x) } -> std::convertible_to<typename transform_traits<X>::rotation_type>;
-      { transform_traits<X>::translation(x) } -> std::convertible_to<typename transform_traits<X>::point_type>;
-      { transform_traits<X>::make(r, p) } -> std::same_as<X>;
-    };
+concept Transform3 = requires {
+  typename transform_traits<X>::scalar_type;
+  typename transform_traits<X>::point_type;
+  typename transform_traits<X>::rotation_type;
+}
+&&Scalar<typename transform_traits<X>::scalar_type>&& Point3<typename transform_traits<X>::point_type>&&
+    Rotation3<typename transform_traits<X>::rotation_type>&& requires(
+        const X& x, const typename transform_traits<X>::rotation_type& r,
+        const typename transform_traits<X>::point_type& p) {
+  { transform_traits<X>::rotation(x) } -> std::convertible_to<typename transform_traits<X>::rotation_type>;
+  { transform_traits<X>::translation(x) } -> std::convertible_to<typename transform_traits<X>::point_type>;
+  { transform_traits<X>::make(r, p) } -> std::same_as<X>;
+};
 
 template <Point3 P>
 using point_scalar_t = typename point_traits<P>::scalar_type;

@@ -37,14 +37,14 @@ struct convex_shape_traits_base {
 /// direction (any non-zero direction, local frame; the farthest core point along it) and the
 /// margin that rounds the core.
 template <class T>
-concept ConvexShape = requires { typename shape_traits<T>::scalar_type; } &&
-                      Scalar<typename shape_traits<T>::scalar_type> &&
-                      requires(const T& s, const Vec3<typename shape_traits<T>::scalar_type>& d) {
-                        {
-                          shape_traits<T>::core_support(s, d)
-                          } -> std::convertible_to<Vec3<typename shape_traits<T>::scalar_type>>;
-                        { shape_traits<T>::margin(s) } -> std::convertible_to<typename shape_traits<T>::scalar_type>;
-                      };
+concept ConvexShape = requires {
+  typename shape_traits<T>::scalar_type;
+}
+&&Scalar<typename shape_traits<T>::scalar_type>&& requires(const T& s,
+                                                           const Vec3<typename shape_traits<T>::scalar_type>& d) {
+  { shape_traits<T>::core_support(s, d) } -> std::convertible_to<Vec3<typename shape_traits<T>::scalar_type>>;
+  { shape_traits<T>::margin(s) } -> std::convertible_to<typename shape_traits<T>::scalar_type>;
+};
 
 template <ConvexShape T>
 using shape_scalar_t = typename shape_traits<T>::scalar_type;

@@ -58,6 +58,7 @@ concept World = requires(W& w, const W& cw, const Eigen::VectorXd& q, const Rigi
   { cw.q() } -> std::convertible_to<Eigen::VectorXd>;
   { cw.object_pose() } -> std::convertible_to<RigidTransform<double>>;
   { cw.contacts() } -> std::ranges::input_range;
-} && WorldContact<std::ranges::range_value_t<decltype(std::declval<const W&>().contacts())>>;
+}
+&&WorldContact<std::ranges::range_value_t<decltype(std::declval<const W&>().contacts())>>;
 
 }  // namespace wbgrasp

@@ -9,10 +9,10 @@ namespace wbgrasp {
 /// mass, in the axes of the frame the centre is given in.
 template <Scalar S>
 struct MassPropertiesTpl {
-  S volume{};                            ///< m^3
-  S mass{};                              ///< kg
-  Vec3<S> com = Vec3<S>::Zero();         ///< m
-  Mat3<S> inertia = Mat3<S>::Zero();     ///< kg m^2, about com
+  S volume{};                         ///< m^3
+  S mass{};                           ///< kg
+  Vec3<S> com = Vec3<S>::Zero();      ///< m
+  Mat3<S> inertia = Mat3<S>::Zero();  ///< kg m^2, about com
 
   /// The same body seen in frame F, given X_FM (M being the frame these properties are in).
   [[nodiscard]] MassPropertiesTpl transformed(const RigidTransform<S>& X_FM) const {

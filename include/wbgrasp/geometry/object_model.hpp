@@ -93,7 +93,8 @@ Mat3<S> rotation_from_rpy(const Vec3<S>& rpy) {
 template <Scalar S>
 Vec3<S> rpy_from_rotation(const Mat3<S>& R) {
   const S pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));  // better conditioned than asin
-  if (std::hypot(R(0, 0), R(1, 0)) > S(1e-9)) return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+  if (std::hypot(R(0, 0), R(1, 0)) > S(1e-9))
+    return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
   // gimbal lock (pitch = +-90 deg): yaw is set to 0 and roll carries the rotation about the vertical
   const S roll = R(2, 0) < S(0) ? std::atan2(R(0, 1), R(1, 1)) : std::atan2(-R(0, 1), R(1, 1));
   return {roll, pitch, S(0)};

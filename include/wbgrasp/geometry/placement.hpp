@@ -34,8 +34,8 @@ RigidTransform<S> table_pose(const ObjectModelTpl<S>& m) {
   X_WM.R = rotation_from_rpy(m.placement.rpy);
   const Vec3<S> com_rot = X_WM.R * mass_properties(m).com;
   const AlignedBox3<S> box = bounding_box(m, RigidTransform<S>{X_WM.R, Vec3<S>::Zero()});
-  X_WM.p = Vec3<S>(m.placement.position_xy.x() - com_rot.x(), m.placement.position_xy.y() - com_rot.y(),
-                   -box.min().z());
+  X_WM.p =
+      Vec3<S>(m.placement.position_xy.x() - com_rot.x(), m.placement.position_xy.y() - com_rot.y(), -box.min().z());
   return X_WM;
 }
 

@@ -1,8 +1,8 @@
 // wbgrasp: can an object be put on the table in front of the robot as its file says (3.2)?
 #pragma once
 
-#include <optional>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "wbgrasp/geometry/convex_distance.hpp"
@@ -34,8 +34,8 @@ inline std::optional<PlacementProblem> placement_problem(const RobotModel& robot
   const Vec3<double> size = box.sizes();
   if (size.x() > 2 * table.half_width || size.y() > table.depth)
     return PlacementProblem{"primitives", "too large for the table top (" + fmt(2 * table.half_width) + " x " +
-                                              fmt(table.depth) + " m): its bounding box is " + fmt(size.x()) +
-                                              " x " + fmt(size.y()) + " m"};
+                                              fmt(table.depth) + " m): its bounding box is " + fmt(size.x()) + " x " +
+                                              fmt(size.y()) + " m"};
   if (box.min().y() < 0)
     return PlacementProblem{"pose.position", "overhangs the table's front edge (y = 0): its bounding box reaches y = " +
                                                  fmt(box.min().y()) + " m"};
@@ -52,9 +52,8 @@ inline std::optional<PlacementProblem> placement_problem(const RobotModel& robot
     const auto [capsule, X_WC] = as_posed_capsule(s.shape);
     const ObjectDistanceResult<double> d = distance_to_object(capsule, X_WC, object.model, object.X_WM);
     if (d.signed_distance < -tolerance)
-      return PlacementProblem{"pose.position", "overlaps the robot's " + std::string(name_of(s.part)) +
-                                                   " (link " + robot.link(s.link).name + ") by " +
-                                                   fmt(-d.signed_distance) + " m"};
+      return PlacementProblem{"pose.position", "overlaps the robot's " + std::string(name_of(s.part)) + " (link " +
+                                                   robot.link(s.link).name + ") by " + fmt(-d.signed_distance) + " m"};
   }
   return std::nullopt;
 }
