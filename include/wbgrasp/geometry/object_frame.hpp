@@ -60,13 +60,13 @@ std::array<Vec3<S>, 3> x_preference() {
 template <Scalar S>
 RigidTransform<S> object_frame(const ObjectModelTpl<S>& m, const Mat3<S>& R_WM) {
   const MassPropertiesTpl<S> mp = mass_properties(m);
-  const S scale = std::max(S(1e-9), bounding_box(m, RigidTransform<S>{}).sizes().maxCoeff());
+  const AlignedBox3<S> box = bounding_box(m, RigidTransform<S>{});  // model frame
+  const S scale = std::max(S(1e-9), box.sizes().maxCoeff());
   const S len_tol = S(1e-9) * scale * (std::is_same_v<S, float> ? S(1e4) : S(1));
   const Vec3<S> line_W = R_WM.col(2);
 
   std::vector<Vec3<S>> zc;  // candidate z axes, world frame
   if (m.primitives.size() > 1) {
-    const AlignedBox3<S> box = bounding_box(m, RigidTransform<S>{});
     const S up = box.max().z() - mp.com.z();
     const S down = mp.com.z() - box.min().z();
     if (up > down + len_tol)
