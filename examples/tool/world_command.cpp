@@ -1,6 +1,6 @@
 // wbgrasp world: the simulated world of thesis ch. 3 (the robot at its table, one object).
 //
-//   wbgrasp world settle OBJECT.json [--seconds T] [--robot ROBOT.json] [--json]
+//   wbgrasp world settle OBJECT.json [--seconds T] [--table-contact support|mesh] [--robot ROBOT.json] [--json]
 //
 // Places the object as its file says (resting on its lowest point), refuses it with exit 2 if it
 // cannot stand there (off the table top, overlapping the robot), then steps T simulated seconds
@@ -36,6 +36,7 @@ struct SettleOptions {
   std::string object;
   std::string robot;
   double seconds = 3.0;
+  std::string table_contact = "support";
   bool json = false;
 };
 
@@ -77,7 +78,9 @@ int run_settle(const SettleOptions& opt) {
   }
 
   const auto wall_start = std::chrono::steady_clock::now();
-  simbody::World world = simbody::make_world(robot.value(), placed);
+  simbody::WorldOptions options;
+  options.table_support_points = opt.table_contact == "support";
+  simbody::World world = simbody::make_world(robot.value(), placed, options);
   const auto wall_built = std::chrono::steady_clock::now();
   const RigidTransform<double> X_start = world.object_pose();
   const double dt = 0.01;  // sampling of the object's motion, s
@@ -102,6 +105,16 @@ int run_settle(const SettleOptions& opt) {
     if (c.kind == simbody::ContactKind::object_link || c.kind == simbody::ContactKind::object_fixture)
       others.insert(c.body_part >= 0 ? std::string(name_of(static_cast<BodyPart>(c.body_part))) : "a fixture");
   const bool settled = moved_last < 1e-3 && others.empty();
+  // why not, in words: the object keeps moving (it rolls or slides) or something holds it up
+  std::string reason;
+  if (moved_last >= 1e-3)
+    reason = "still moving: " + num(moved_last * 1e3) + " mm in the last second, turning at up to " +
+             num(max_angular_last) + " rad/s (rolling or sliding on the table)";
+  if (!others.empty()) {
+    std::string parts;
+    for (const std::string& o : others) parts += (parts.empty() ? "" : ", ") + o;
+    reason += (reason.empty() ? "" : "; ") + std::string("touches ") + parts + " besides the table";
+  }
   const double wall = std::chrono::duration<double>(wall_end - wall_built).count();
   const double rtf = wall > 0 ? opt.seconds / wall : 0;
   const double build_s = std::chrono::duration<double>(wall_built - wall_start).count();
@@ -113,6 +126,7 @@ int run_settle(const SettleOptions& opt) {
     j["name"] = placed.model.name;
     j["seconds"] = opt.seconds;
     j["settled"] = settled;
+    if (!settled) j["reason"] = reason;
     j["final_pose"] = {{"position_m", json_vec(X_end.p)}, {"rpy_deg", json_vec(rpy_deg)}};
     j["displacement_m"] = displacement;
     j["rotation_deg"] = rotation * 180.0 / std::numbers::pi;
@@ -124,9 +138,11 @@ int run_settle(const SettleOptions& opt) {
     j["real_time_factor"] = rtf;
     j["build_seconds"] = build_s;
     j["mesh_faces"] = world.object_mesh_faces();
+    j["table_contact"] = opt.table_contact;
+    j["support_spheres"] = world.object_support_spheres();
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << placed.model.name << "  (" << opt.object << ")  " << (settled ? "settled" : "NOT settled") << "\n"
+    std::cout << placed.model.name << "  (" << opt.object << ")  " << (settled ? "settled" : "NOT settled: " + reason) << "\n"
               << "  final pose     position " << vec(X_end.p) << " m  rpy " << vec(rpy_deg) << " deg\n"
               << "  displacement   " << num(displacement) << " m, turned " << num(rotation * 180 / std::numbers::pi)
               << " deg in " << num(opt.seconds) << " s\n"
@@ -152,6 +168,11 @@ void add_world_command(CLI::App& app, std::function<int()>& action) {
       "(moves < 1 mm in the last second, touches only the table): exit 0 settled, 1 not, 2 cannot be placed");
   cmd->add_option("object", settle->object, "Object file (.json)")->required()->type_name("OBJECT.json");
   cmd->add_option("--seconds", settle->seconds, "Simulated seconds")->capture_default_str();
+  cmd->add_option("--table-contact", settle->table_contact,
+                  "How the object meets the table: support (spheres at box corners and cylinder rims, fast) or mesh "
+                  "(its 2 mm meshes)")
+      ->check(CLI::IsMember({"support", "mesh"}))
+      ->capture_default_str();
   cmd->add_option("--robot", settle->robot, "Robot file (default: the shipped humanoid)")->type_name("ROBOT.json");
   cmd->add_flag("--json", settle->json, "Print one JSON record, SI field names");
   cmd->callback([settle, &action] { action = [settle] { return run_settle(*settle); }; });

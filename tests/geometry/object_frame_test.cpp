@@ -81,7 +81,7 @@ TEST_CASE("object_frame: a symmetric line of primitives breaks the tie toward +z
   CHECK(near(frame_W(make(dumbbell, V(90, 0, 0))).col(2), -V::UnitY()));
 }
 
-TEST_CASE("object_frame: with a box, x is a box face normal; without, the projection of +x") {
+TEST_CASE("object_frame: with a box, x is a box face normal and without one it is the projection of +x") {
   // a sign: box panel on a cylinder handle, standing, yawed 20 deg
   const Mat3<double> sign = frame_W(make({Cylinder{0.015, 0.06}, Box{V(0.15, 0.01, 0.1)}}, V(0, 0, 20)));
   const Mat3<double> R_WM = rotation_from_rpy(V(0, 0, 20 * std::numbers::pi / 180));

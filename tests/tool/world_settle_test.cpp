@@ -26,7 +26,7 @@ TEST_CASE("world settle: a small box on the table settles, as text and as JSON")
   CHECK(j["mesh_faces"].get<int>() > 1000);  // edges of at most 2 mm
 }
 
-TEST_CASE("world settle: a snowman lying on its side tips over; the report says it did not settle") {
+TEST_CASE("world settle: a snowman lying on its side tips over and the report says it did not settle") {
   TempDir t;
   // two balls in a line along world x rest on the big one's lowest point with the small one in the
   // air: the centre of mass is not over the contact, so it tips until the small ball lands

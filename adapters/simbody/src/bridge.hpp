@@ -123,6 +123,20 @@ struct MaterialSpec {
   double viscous_friction = 0;
 };
 
+/// How the object's boxes and cylinders meet the table top.
+///
+/// support_points (the default, an approximation named as such): small analytic spheres, inset so
+/// that their surfaces touch the primitive's, at a box's eight corners and along a cylinder's two
+/// rims, against the half-space (Hertz contact). A convex solid touches a plane only at its
+/// support points, so a box meets the table exactly where its corners would (a tilted box's corner
+/// sits at most (sqrt(3) - 1) support_radius, 1.5 mm, higher than the true corner) and a cylinder
+/// as the polygon of its rim spheres (a lying cylinder rolls as that polygon). The object's 2 mm
+/// meshes still make every contact with the robot and the fixtures.
+/// mesh: the object's 2 mm meshes against the half-space (elastic foundation): the same contact
+/// model as the robot's, but every face on the table is a spring, which dominated the run time
+/// (a 30 cm box face is 45,000 springs); kept for comparison.
+enum class TableContact { support_points, mesh };
+
 struct WorldSettings {
   bool gravity = true;  ///< -9.81 m/s^2 along world z; switchable later
   double g = 9.81;
@@ -130,7 +144,20 @@ struct WorldSettings {
   double transition_velocity = 1e-4;  ///< m/s; Simbody's default 0.01 makes loaded contacts creep
   MaterialSpec object_material{};     ///< objects and fixtures
   MaterialSpec robot_material{};
-  MaterialSpec table_material{1e8, 10, 0.75, 0.5, 0};
+  /// The table: stiff, and dissipative enough (100 s/m, Hunt-Crossley) that an object set down
+  /// on it stops bouncing within 0.05 s (at 10 s/m a 50 g box still bounced after 0.2 s).
+  MaterialSpec table_material{1e8, 100, 0.75, 0.5, 0};
+  /// How the object meets the table top (see TableContact). The object's meshes always meet the
+  /// robot and the fixtures.
+  TableContact table_contact = TableContact::support_points;
+  /// Material of the support spheres (against the table's): stiff, so that a 20 kg object sinks
+  /// about 0.1 mm.
+  MaterialSpec support_material{1e9, 100, 0.75, 0.5, 0};
+  double support_radius = 0.002;   ///< m, of a support sphere (at most half a box's smallest half extent)
+  /// m: a cylinder's rim spheres are close enough that the polygon of their centres departs from
+  /// the circle by at most this (so a lying cylinder rolls smoothly: the bumps are shallower than
+  /// the contact's own compression); m = pi sqrt(R / (2 bump)) spheres per rim, at least 24.
+  double support_bump = 3e-5;
   double mesh_thickness = 0.01;         ///< m, elastic foundation layer of object meshes
   double max_mesh_edge = 0.002;         ///< m, longest triangle edge of an object mesh
   double accuracy = 1e-3;               ///< CPodes BDF/Newton
@@ -314,6 +341,7 @@ class World {
   /// Triangles of the object's contact meshes and their longest edge (m), for checks.
   int object_mesh_faces() const;
   double object_mesh_max_edge() const;
+  int object_support_spheres() const;  ///< support spheres of TableContact::support_points
 
  private:
   struct Impl;

@@ -121,5 +121,6 @@ std::vector<PartTouch> World::touching_parts() const {
 
 int World::object_mesh_faces() const { return world_->object_mesh_faces(); }
 double World::object_mesh_max_edge() const { return world_->object_mesh_max_edge(); }
+int World::object_support_spheres() const { return world_->object_support_spheres(); }
 
 }  // namespace wbgrasp::simbody

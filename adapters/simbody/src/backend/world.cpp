@@ -98,6 +98,7 @@ struct World::Impl {
   MobilizedBody::Slider table_body;
   std::vector<MobilizedBody> fixtures;
   int object_faces = 0;
+  int support_spheres = 0;
   double object_max_edge = 0;
 
   // surfaces as added (body, ordinal on the body, owner); mapped to ContactSurfaceIndex after topology
@@ -130,7 +131,7 @@ struct World::Impl {
 
   void add_primitives(Body::Rigid& body, const ObjectSpec& shape, const ContactMaterial& mat,
                       const std::vector<ContactCliqueId>& cliques, Owner owner, int index, bool count_faces,
-                      std::vector<std::pair<int, SurfaceOwner>>& out) {
+                      std::vector<std::pair<int, SurfaceOwner>>& out, const ContactCliqueId* spheres_skip = nullptr) {
     for (int k = 0; k < static_cast<int>(shape.primitives.size()); ++k) {
       const PrimitiveSpec& p = shape.primitives[k];
       ContactSurface surface;
@@ -156,9 +157,45 @@ struct World::Impl {
           break;
         }
       }
-      for (ContactCliqueId c : cliques) surface.joinClique(c);
+      for (ContactCliqueId c : cliques)
+        if (!(spheres_skip && p.kind == PrimitiveKind::sphere && c == *spheres_skip)) surface.joinClique(c);
       const int ordinal = body.addContactSurface(to_simtk(p.X_OP), surface);
       out.push_back({ordinal, SurfaceOwner{owner, index, k}});
+    }
+  }
+
+  /// The support spheres of TableContact::support_points for the object's boxes and cylinders
+  /// (its spheres meet the table as they are), owned by their primitive.
+  void add_supports(Body::Rigid& body, const ObjectSpec& shape, const std::vector<ContactCliqueId>& cliques,
+                    std::vector<std::pair<int, SurfaceOwner>>& out) {
+    const ContactMaterial mat = material(settings.support_material);
+    if (!(settings.support_radius > 0 && settings.support_bump > 0))
+      throw std::invalid_argument("support_radius and support_bump must be positive");
+    auto add = [&](const PrimitiveSpec& p, int k, const Vec3& c_P, double r) {
+      ContactSurface surface(ContactGeometry::Sphere(r), mat);
+      for (ContactCliqueId c : cliques) surface.joinClique(c);
+      const int ordinal = body.addContactSurface(to_simtk(p.X_OP) * Transform(c_P), surface);
+      out.push_back({ordinal, SurfaceOwner{Owner::object, 0, k}});
+      ++support_spheres;
+    };
+    for (int k = 0; k < static_cast<int>(shape.primitives.size()); ++k) {
+      const PrimitiveSpec& p = shape.primitives[k];
+      if (p.kind == PrimitiveKind::box) {
+        const Vec3 h = to_simtk(p.half_extents);
+        const double r = std::min(settings.support_radius, 0.5 * min(h));
+        for (int corner = 0; corner < 8; ++corner) {
+          const Vec3 sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+          add(p, k, Vec3(sign[0] * (h[0] - r), sign[1] * (h[1] - r), sign[2] * (h[2] - r)), r);
+        }
+      } else if (p.kind == PrimitiveKind::cylinder) {
+        const double r = std::min({settings.support_radius, 0.5 * p.radius, 0.5 * p.half_length});
+        const int m = std::max(24, static_cast<int>(std::ceil(Pi * std::sqrt((p.radius - r) / (2 * settings.support_bump)))));
+        for (int end = -1; end <= 1; end += 2)
+          for (int i = 0; i < m; ++i) {
+            const double a = 2 * Pi * i / m;
+            add(p, k, Vec3((p.radius - r) * std::cos(a), (p.radius - r) * std::sin(a), end * (p.half_length - r)), r);
+          }
+      }
     }
   }
 
@@ -182,12 +219,21 @@ struct World::Impl {
     std::vector<ContactCliqueId> link_vs_table(n);
     for (ContactCliqueId& c : link_vs_table) c = ContactSurface::createNewContactClique();
     const ContactCliqueId immovable = ContactSurface::createNewContactClique();  // table, fixtures, welded links
+    // With support points (TableContact) the object's meshes skip the table and its support
+    // spheres meet nothing but the table: each link shares a second clique of its own with them,
+    // and every fixture one with them.
+    const bool supports = settings.table_contact == TableContact::support_points;
+    std::vector<ContactCliqueId> link_vs_supports(n);
+    for (ContactCliqueId& c : link_vs_supports) c = ContactSurface::createNewContactClique();
+    const ContactCliqueId fixture_vs_supports = ContactSurface::createNewContactClique();
+    const ContactCliqueId mesh_vs_table = ContactSurface::createNewContactClique();
 
     // ---- table: a half-space on a body that slides along world z, locked at 0 (on) or far below (off)
     {
       Body::Rigid body(MassProperties(1, Vec3(0), UnitInertia(1)));
       ContactSurface top(ContactGeometry::HalfSpace(), material(settings.table_material));
       top.joinClique(immovable);
+      if (supports) top.joinClique(mesh_vs_table);
       for (ContactCliqueId c : link_vs_table) top.joinClique(c);
       const int ordinal = body.addContactSurface(table_surface_frame(), top);
       const Rotation x_to_z(-Pi / 2, YAxis);  // the slider moves along its frames' x axis
@@ -226,7 +272,7 @@ struct World::Impl {
         throw std::invalid_argument("robot: link " + std::to_string(i) + " (" + L.name +
                                     ") is on a revolute joint and needs a positive mass");
       Body::Rigid body(mass_properties(L.mass));
-      std::vector<ContactCliqueId> cliques{link_vs_table[i]};
+      std::vector<ContactCliqueId> cliques{link_vs_table[i], link_vs_supports[i]};
       if (i > 0) cliques.push_back(joint_clique[i]);
       for (int c : children[i]) cliques.push_back(joint_clique[c]);
       if (L.group >= 0) cliques.push_back(group_clique(L.group));
@@ -283,8 +329,9 @@ struct World::Impl {
       if (!(m.mass > 0)) m = MassSpec{1, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()};
       Body::Rigid body(mass_properties(m));
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
-      add_primitives(body, fx.shape, object_mat, {immovable, ContactSurface::createNewContactClique()}, Owner::fixture,
-                     f, false, surfaces);
+      add_primitives(body, fx.shape, object_mat,
+                     {immovable, fixture_vs_supports, ContactSurface::createNewContactClique()}, Owner::fixture, f,
+                     false, surfaces);
       fixtures.push_back(MobilizedBody::Weld(matter.Ground(), to_simtk(fx.X_WF), body, Transform()));
       record(fixtures.back(), surfaces);
     }
@@ -294,8 +341,15 @@ struct World::Impl {
       if (!(object.mass.mass > 0)) throw std::invalid_argument("object: mass must be positive");
       Body::Rigid body(mass_properties(object.mass));
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
-      add_primitives(body, object, object_mat, {ContactSurface::createNewContactClique()}, Owner::object, 0, true,
-                     surfaces);
+      std::vector<ContactCliqueId> cliques{ContactSurface::createNewContactClique()};
+      if (supports) {
+        cliques.push_back(mesh_vs_table);
+        std::vector<ContactCliqueId> support_cliques = link_vs_supports;
+        support_cliques.push_back(fixture_vs_supports);
+        add_supports(body, object, support_cliques, surfaces);
+      }
+      // spheres are analytic against the table either way: with supports they stay out of mesh_vs_table
+      add_primitives(body, object, object_mat, cliques, Owner::object, 0, true, surfaces, supports ? &mesh_vs_table : nullptr);
       object_body = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
       has_object = true;
       record(object_body, surfaces);
@@ -769,5 +823,6 @@ std::vector<PartTouch> World::touching_parts() const {
 
 int World::object_mesh_faces() const { return impl_->object_faces; }
 double World::object_mesh_max_edge() const { return impl_->object_max_edge; }
+int World::object_support_spheres() const { return impl_->support_spheres; }
 
 }  // namespace wbgrasp::simbody::bridge

@@ -14,6 +14,9 @@ struct WorldOptions {
   double friction = 0.75;             ///< static, every contact (3.2.1)
   double transition_velocity = 1e-4;  ///< m/s: Simbody's default 0.01 lets loaded contacts creep
   double max_mesh_edge = 0.002;       ///< m, longest triangle edge of the object's meshes
+  /// The object meets the table through support spheres at its box corners and cylinder rims
+  /// (true, fast; bridge::TableContact says what this approximates) or through its meshes (false).
+  bool table_support_points = true;
 };
 
 /// The robot at its table with the object, its body frame the object frame O of 3.4.2, reset to

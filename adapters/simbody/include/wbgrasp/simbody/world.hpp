@@ -170,6 +170,8 @@ class World {
 
   [[nodiscard]] int object_mesh_faces() const;        ///< triangles of the object's meshes
   [[nodiscard]] double object_mesh_max_edge() const;  ///< their longest edge, m
+  /// Spheres at the object's box corners and cylinder rims that meet the table (bridge::TableContact).
+  [[nodiscard]] int object_support_spheres() const;
 
  private:
   std::unique_ptr<bridge::World> world_;
