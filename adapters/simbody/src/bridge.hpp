@@ -308,6 +308,10 @@ class World {
   /// clamped into the joint limits. reset() sets the targets to the reset angles.
   void set_joint_targets(const Eigen::VectorXd& q_d);
   void set_joint_target(int joint, double q_d);
+  /// Targets of the listed joints only (values[k] for joints[k]); the others keep theirs.
+  void set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values);
+  /// The listed joints' targets move linearly to values within `seconds`; the others keep theirs.
+  void move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds);
   /// Targets that move linearly from the present ones to q_d in `seconds`, then stay.
   void move_joints_to(const Eigen::VectorXd& q_d, double seconds);
   Eigen::VectorXd joint_targets() const;  ///< now, as the servo uses them (clamped)
@@ -326,6 +330,11 @@ class World {
   void grasp(int hand, GraspForce level);
   /// Open back to the preshape.
   void release(int hand);
+  /// A new open and closed preshape for the hand, used from its next preshape, grasp or release.
+  void set_hand_shape(int hand, const Eigen::VectorXd& open, const Eigen::VectorXd& closed);
+  /// The grip force level of the hand's grasp in progress, changed without restarting it.
+  void set_grasp_force(int hand, GraspForce level);
+  bool grasping(int hand) const;
   std::vector<FingerPhase> finger_phases(int hand) const;
   /// N, each finger's measured grip force (sum of |force| of its links' contacts with the object), last sample.
   std::vector<double> finger_forces(int hand) const;

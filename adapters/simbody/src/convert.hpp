@@ -71,4 +71,23 @@ inline bridge::RobotSpec to_robot_spec(const RobotModel& m) {
   return spec;
 }
 
+/// A hand of the robot model for the grasp controller (3.3.2) in one of its preshapes: its 17
+/// joints, the preshape's open and closed angles, and its fingers as the controller curls them
+/// (each finger's bend joints from the knuckle out, hand_joint_layout; the thumb's three base
+/// joints belong to no finger: they move with the preshape and stop when their link touches).
+inline bridge::HandSpec to_hand_spec(const RobotModel& m, Side side, Preshape preshape) {
+  bridge::HandSpec spec;
+  const auto& hand = m.hand(side);
+  spec.links.assign(hand.joints.begin(), hand.joints.end());
+  spec.open = m.preshape(side, preshape).open;
+  spec.closed = m.preshape(side, preshape).closed;
+  for (Finger f : all_fingers) {
+    const FingerJoints fj = hand_joint_layout(f);
+    bridge::FingerSpec finger;
+    for (std::size_t k = fj.bend_first; k < fj.first + fj.count; ++k) finger.links.push_back(hand.joints[k]);
+    spec.fingers.push_back(std::move(finger));
+  }
+  return spec;
+}
+
 }  // namespace wbgrasp::simbody::detail

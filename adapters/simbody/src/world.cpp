@@ -78,6 +78,12 @@ std::vector<ContactRecord> World::contacts() const {
 
 void World::set_joint_targets(const Eigen::VectorXd& q_d) { world_->set_joint_targets(q_d); }
 void World::set_joint_target(int joint, double q_d) { world_->set_joint_target(joint, q_d); }
+void World::set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values) {
+  world_->set_joint_targets(joints, values);
+}
+void World::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
+  world_->move_joints_to(joints, values, seconds);
+}
 void World::move_joints_to(const Eigen::VectorXd& q_d, double seconds) { world_->move_joints_to(q_d, seconds); }
 Eigen::VectorXd World::joint_targets() const { return world_->joint_targets(); }
 void World::set_servo_gains(double k_p, double saturation_speed) { world_->set_servo_gains(k_p, saturation_speed); }
@@ -96,6 +102,13 @@ void World::grasp(int hand, GraspForce level) {
   world_->grasp(hand, level == GraspForce::high ? bridge::GraspForce::high : bridge::GraspForce::low);
 }
 void World::release(int hand) { world_->release(hand); }
+void World::set_hand_shape(int hand, const Eigen::VectorXd& open, const Eigen::VectorXd& closed) {
+  world_->set_hand_shape(hand, open, closed);
+}
+void World::set_grasp_force(int hand, GraspForce level) {
+  world_->set_grasp_force(hand, level == GraspForce::high ? bridge::GraspForce::high : bridge::GraspForce::low);
+}
+bool World::grasping(int hand) const { return world_->grasping(hand); }
 std::vector<FingerPhase> World::finger_phases(int hand) const {
   std::vector<FingerPhase> out;
   for (bridge::FingerPhase p : world_->finger_phases(hand)) out.push_back(to_core(p));

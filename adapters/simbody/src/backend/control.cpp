@@ -81,6 +81,18 @@ void HandController::stop() {
   std::fill(finger_forces_.begin(), finger_forces_.end(), 0.0);
 }
 
+void HandController::set_shape(const Eigen::VectorXd& open, const Eigen::VectorXd& closed) {
+  if (open.size() != spec_.open.size() || closed.size() != spec_.closed.size())
+    throw std::invalid_argument("HandSpec: open and closed need one angle per hand link (" +
+                                std::to_string(spec_.links.size()) + ")");
+  spec_.open = open;
+  spec_.closed = closed;
+}
+
+void HandController::set_force_level(GraspForce level) {
+  force_target_ = level == GraspForce::high ? spec_.high_force : spec_.low_force;
+}
+
 void HandController::preshape(double t, std::vector<JointServo>& servos) {
   stop();
   for (std::size_t e = 0; e < spec_.links.size(); ++e) servos[joint_of_entry_[e]].target.hold(spec_.open[e], t);
@@ -95,7 +107,7 @@ void HandController::release(double t, std::vector<JointServo>& servos) {
 void HandController::grasp(double t, GraspForce level, std::vector<JointServo>& servos) {
   stop();
   grasping_ = true;
-  force_target_ = level == GraspForce::high ? spec_.high_force : spec_.low_force;
+  set_force_level(level);
   for (std::size_t e = 0; e < spec_.links.size(); ++e) {
     servos[joint_of_entry_[e]].target.ramp(t, spec_.closed[e], spec_.close_rate);
     modes_[e] = JointMode::curling;

@@ -59,6 +59,12 @@ class HandController {
   void release(double t, std::vector<JointServo>& servos);
   /// Stops all control (reset): every finger idle, the targets left to the caller.
   void stop();
+  /// A new preshape: its open and closed angles (one per hand link); takes effect at the next
+  /// preshape, grasp or release.
+  void set_shape(const Eigen::VectorXd& open, const Eigen::VectorXd& closed);
+  /// The grip force level of the grasp in progress (and of later ones), without restarting it.
+  void set_force_level(GraspForce level);
+  [[nodiscard]] bool grasping() const { return grasping_; }
 
   /// Whether update() has work to do at each sample.
   [[nodiscard]] bool active() const { return grasping_; }

@@ -696,6 +696,27 @@ void World::set_joint_targets(const Eigen::VectorXd& q_d) {
   impl_->restart([](State&) {});
 }
 
+void World::set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values) {
+  move_joints_to(joints, values, 0);
+}
+
+void World::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
+  if (values.size() != static_cast<Eigen::Index>(joints.size()))
+    throw std::invalid_argument("World::move_joints_to: " + std::to_string(values.size()) + " targets for " +
+                                std::to_string(joints.size()) + " joints");
+  const double t = time();
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    detail::JointTarget& target = impl_->servos.at(joints[k]).target;
+    const double v = values[static_cast<Eigen::Index>(k)];
+    const double speed = seconds > 0 ? std::abs(v - target.at(t)) / seconds : 0;
+    if (speed > 0)
+      target.ramp(t, v, speed);
+    else
+      target.hold(v, t);
+  }
+  impl_->restart([](State&) {});
+}
+
 void World::set_joint_target(int joint, double q_d) {
   impl_->servos.at(joint).target.hold(q_d, time());
   impl_->restart([](State&) {});
@@ -774,6 +795,13 @@ void World::release(int hand) {
   impl_->hands.at(hand).release(time(), impl_->servos);
   impl_->restart([](State&) {});
 }
+
+void World::set_hand_shape(int hand, const Eigen::VectorXd& open, const Eigen::VectorXd& closed) {
+  impl_->hands.at(hand).set_shape(open, closed);
+}
+
+void World::set_grasp_force(int hand, GraspForce level) { impl_->hands.at(hand).set_force_level(level); }
+bool World::grasping(int hand) const { return impl_->hands.at(hand).grasping(); }
 
 std::vector<FingerPhase> World::finger_phases(int hand) const { return impl_->hands.at(hand).phases(); }
 std::vector<double> World::finger_forces(int hand) const { return impl_->hands.at(hand).finger_forces(); }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "wbgrasp/concepts/geometry.hpp"
+#include "wbgrasp/concepts/world.hpp"
 
 namespace wbgrasp::simbody {
 
@@ -51,8 +52,8 @@ struct ServoGains {
   double k_v = 0;  ///< N m s/rad
 };
 
-/// The two grip force levels of a grasp (9.3), HandSpec::low_force and high_force.
-enum class GraspForce { low, high };
+/// The two grip force levels of a grasp (9.3), HandSpec::low_force and high_force: the core's.
+using wbgrasp::GraspForce;
 
 /// Where one finger of a hand is in its grasp (3.3.2).
 enum class FingerPhase {
@@ -134,6 +135,10 @@ class World {
   /// Every joint's target, from now (a step: the effort limit shapes the motion).
   void set_joint_targets(const Eigen::VectorXd& q_d);
   void set_joint_target(int joint, double q_d);
+  /// Targets of the listed joints only (values[k] for joints[k]); the others keep theirs.
+  void set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values);
+  /// The listed joints' targets move linearly to values within `seconds`; the others keep theirs.
+  void move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds);
   /// Targets moving linearly from the present ones to q_d within `seconds`, then staying.
   void move_joints_to(const Eigen::VectorXd& q_d, double seconds);
   [[nodiscard]] Eigen::VectorXd joint_targets() const;  ///< now, clamped as the servo uses them
@@ -156,6 +161,12 @@ class World {
   void grasp(int hand, GraspForce level);
   /// Opens back to the preshape at close_rate.
   void release(int hand);
+  /// A new open and closed preshape (one angle per HandSpec link), used from the hand's next
+  /// preshape, grasp or release.
+  void set_hand_shape(int hand, const Eigen::VectorXd& open, const Eigen::VectorXd& closed);
+  /// The grip force level of the grasp in progress, changed without restarting it (9.3).
+  void set_grasp_force(int hand, GraspForce level);
+  [[nodiscard]] bool grasping(int hand) const;
   [[nodiscard]] std::vector<FingerPhase> finger_phases(int hand) const;
   /// N per finger: the summed |force| of its links' contacts with the object at the last sample (while pressing).
   [[nodiscard]] std::vector<double> finger_forces(int hand) const;
