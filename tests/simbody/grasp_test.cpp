@@ -143,10 +143,10 @@ bool touches(const std::vector<simbody::PartTouch>& parts, simbody::ContactKind 
 }
 }  // namespace
 
-// About 15 s of wall time in Release (the upright cylinder's 2 mm cap on the table dominates while closing).
+// About 7 s of wall time in Release (15 s before the table met support spheres instead of the
+// cylinder's 2 mm cap mesh).
 TEST_CASE(
-    "World grasp: three fingers close around an upright 5 cm cylinder and the arm lifts it 10 cm and holds it 3 s" *
-    doctest::test_suite("slow")) {
+    "World grasp: three fingers close around an upright 5 cm cylinder and the arm lifts it 10 cm and holds it 3 s") {
   const Gripper g = gripper();
   const double radius = 0.025, half_length = 0.05;
   const V p_WO(0, 0.35, half_length);

@@ -28,7 +28,6 @@ TEST_CASE("RobotWorld: a hand commanded to grasp in the air curls every finger t
   world.step_to(1.5);
   const auto open = robot.preshape(Side::right, Preshape::l_shape).open;
   const auto err = (robot.hand_angles(Side::right, world.q()) - open).cwiseAbs().eval();
-  MESSAGE("open error per joint " << err.transpose());
   CHECK(err.maxCoeff() < 0.02);
   world.command_hand(Side::right, {Preshape::l_shape, true, GraspForce::high});
   world.step_to(3.0);
@@ -44,6 +43,16 @@ TEST_CASE("RobotWorld: a hand commanded to grasp in the air curls every finger t
   world.set_joint_targets(q_d);
   world.step_to(3.5);
   CHECK((robot.hand_angles(Side::right, world.q()) - closed).cwiseAbs().maxCoeff() < 0.02);
+}
+
+TEST_CASE("RobotWorld: the humanoid at its neutral configuration touches nothing of itself") {
+  const RobotModel& robot = test::humanoid();
+  simbody::RobotWorld world(robot, box_at(0.0, 0.35));
+  world.step_to(0.1);
+  for (const simbody::ContactRecord& c : world.simulation().contacts()) {
+    CAPTURE(robot.link(c.link).name);
+    CHECK(c.kind != simbody::ContactKind::link_link);
+  }
 }
 
 TEST_CASE("RobotWorld: contacts and events name body parts and the table") {

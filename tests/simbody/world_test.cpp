@@ -301,6 +301,10 @@ TEST_CASE("World: parent and child never collide, other links and groups as aske
   CHECK(p[0] == std::pair<int, int>(0, 2));
   robot.links[0].group = robot.links[2].group = 4;
   CHECK(pairs(robot).empty());
+  // a link without contact surfaces between two (a multi-axis joint's massless link) joins them
+  robot.links[0].group = robot.links[2].group = -1;
+  robot.links[1].spheres.clear();
+  CHECK(pairs(robot).empty());
 }
 
 TEST_CASE("World::set_table: without the table the object falls, without gravity it floats") {

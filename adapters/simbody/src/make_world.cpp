@@ -11,6 +11,7 @@ World make_world(const RobotModel& robot, const PlacedObject& object, const Worl
   settings.table = options.table;
   settings.transition_velocity = options.transition_velocity;
   settings.max_mesh_edge = options.max_mesh_edge;
+  settings.accuracy = options.accuracy;
   settings.table_contact =
       options.table_support_points ? bridge::TableContact::support_points : bridge::TableContact::mesh;
   settings.object_material.static_friction = options.friction;

@@ -57,9 +57,9 @@ std::array<Vec3<S>, 3> x_preference() {
 
 /// The object frame X_MO (3.4.2) of the model standing with orientation R_WM: the pose of the
 /// object frame in the model frame. Complexity O(number of primitives).
+/// `mp` is the model's mass properties (mass_properties(m)), for callers that have them.
 template <Scalar S>
-RigidTransform<S> object_frame(const ObjectModelTpl<S>& m, const Mat3<S>& R_WM) {
-  const MassPropertiesTpl<S> mp = mass_properties(m);
+RigidTransform<S> object_frame(const ObjectModelTpl<S>& m, const Mat3<S>& R_WM, const MassPropertiesTpl<S>& mp) {
   const AlignedBox3<S> box = bounding_box(m, RigidTransform<S>{});  // model frame
   const S scale = std::max(S(1e-9), box.sizes().maxCoeff());
   const S len_tol = S(1e-9) * scale * (std::is_same_v<S, float> ? S(1e4) : S(1));
@@ -120,6 +120,11 @@ RigidTransform<S> object_frame(const ObjectModelTpl<S>& m, const Mat3<S>& R_WM) 
   R_WO.col(1) = z_W.cross(x_W);
   R_WO.col(2) = z_W;
   return {R_WM.transpose() * R_WO, mp.com};
+}
+
+template <Scalar S>
+RigidTransform<S> object_frame(const ObjectModelTpl<S>& m, const Mat3<S>& R_WM) {
+  return object_frame(m, R_WM, mass_properties(m));
 }
 
 }  // namespace wbgrasp

@@ -31,8 +31,8 @@ template <Scalar S>
 PlacedObjectTpl<S> place_on_table(ObjectModelTpl<S> m) {
   PlacedObjectTpl<S> o;
   o.mass_M = mass_properties(m);
-  o.X_WM = table_pose(m);
-  o.X_MO = object_frame(m, o.X_WM.R);
+  o.X_WM = table_pose(m, o.mass_M.com);
+  o.X_MO = object_frame(m, o.X_WM.R, o.mass_M);
   o.box_W = bounding_box(m, o.X_WM);
   o.model = std::move(m);
   return o;

@@ -28,15 +28,21 @@ AlignedBox3<S> bounding_box(const ObjectModelTpl<S>& m, const RigidTransform<S>&
 /// Pose X_WM of the model resting on the table z = 0 at its placement: rotated by the
 /// placement's roll-pitch-yaw, its centre of mass over placement.position_xy, its lowest point on
 /// the table. (Whether it would stay so under gravity is resting_pose.hpp's question.)
+/// `com_M` is the model's centre of mass (mass_properties(m).com), for callers that have it.
 template <Scalar S>
-RigidTransform<S> table_pose(const ObjectModelTpl<S>& m) {
+RigidTransform<S> table_pose(const ObjectModelTpl<S>& m, const Vec3<S>& com_M) {
   RigidTransform<S> X_WM;
   X_WM.R = rotation_from_rpy(m.placement.rpy);
-  const Vec3<S> com_rot = X_WM.R * mass_properties(m).com;
+  const Vec3<S> com_rot = X_WM.R * com_M;
   const AlignedBox3<S> box = bounding_box(m, RigidTransform<S>{X_WM.R, Vec3<S>::Zero()});
   X_WM.p =
       Vec3<S>(m.placement.position_xy.x() - com_rot.x(), m.placement.position_xy.y() - com_rot.y(), -box.min().z());
   return X_WM;
+}
+
+template <Scalar S>
+RigidTransform<S> table_pose(const ObjectModelTpl<S>& m) {
+  return table_pose(m, mass_properties(m).com);
 }
 
 }  // namespace wbgrasp

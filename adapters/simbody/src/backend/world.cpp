@@ -242,8 +242,10 @@ struct World::Impl {
     }
 
     // ---- robot
-    std::vector<ContactCliqueId> joint_clique(n);  // clique of link i and its parent
-    std::vector<std::vector<int>> children(n);
+    // Joined links never collide: a link and its parent, and a link and its nearest ancestor with
+    // contact surfaces when the links between have none (the massless links of a multi-axis
+    // joint: a shoulder's three axes join the shoulder to the upper arm, whose spheres overlap).
+    std::vector<std::vector<ContactCliqueId>> joint_cliques(n);
     std::vector<bool> welded_to_ground(n, false);
     for (int i = 0; i < n; ++i) {
       const LinkSpec& L = robot.links[i];
@@ -251,8 +253,12 @@ struct World::Impl {
       if (i > 0 && (L.parent < 0 || L.parent >= i))
         throw std::invalid_argument("robot: link " + std::to_string(i) + " (" + L.name + ") needs a parent below it");
       if (i > 0) {
-        children[L.parent].push_back(i);
-        joint_clique[i] = ContactSurface::createNewContactClique();
+        const ContactCliqueId c = ContactSurface::createNewContactClique();
+        joint_cliques[i].push_back(c);
+        joint_cliques[L.parent].push_back(c);
+        int a = L.parent;
+        while (a > 0 && robot.links[a].spheres.empty()) a = robot.links[a].parent;
+        if (a != L.parent) joint_cliques[a].push_back(c);
       }
       welded_to_ground[i] = i == 0 || (L.joint == JointKind::fixed && welded_to_ground[L.parent]);
     }
@@ -273,8 +279,7 @@ struct World::Impl {
                                     ") is on a revolute joint and needs a positive mass");
       Body::Rigid body(mass_properties(L.mass));
       std::vector<ContactCliqueId> cliques{link_vs_table[i], link_vs_supports[i]};
-      if (i > 0) cliques.push_back(joint_clique[i]);
-      for (int c : children[i]) cliques.push_back(joint_clique[c]);
+      cliques.insert(cliques.end(), joint_cliques[i].begin(), joint_cliques[i].end());
       if (L.group >= 0) cliques.push_back(group_clique(L.group));
       if (welded_to_ground[i]) cliques.push_back(immovable);
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
