@@ -1,0 +1,119 @@
+// Real-time factors of the simulated world (thesis ch. 3) with the shipped humanoid at its table:
+// (a) an object at rest, (b) one hand closing on a cylinder, (c) two hands lifting a box. The
+// counter real_time_factor is simulated seconds per wall second (>= 1: faster than real time).
+// (b) and (c) time the phases of the physics tests' own scenarios (tests/simbody/scenario_*.hpp).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "wbgrasp/geometry.hpp"
+#include "wbgrasp/io/robot_json.hpp"
+#include "simbody/scenario_two_hand_lift.hpp"
+#include "wbgrasp/simbody/robot_world.hpp"
+
+namespace {
+
+using namespace wbgrasp;
+
+const RobotModel& humanoid() {
+  static const RobotModel m =
+      io::read_robot(std::filesystem::path(__FILE__).parent_path() / "../../examples/data/robot/humanoid.json").value();
+  return m;
+}
+
+PlacedObject resting_object(int which) {
+  ObjectModel m;
+  m.placement.position_xy = Eigen::Vector2d(0.05, 0.35);
+  if (which == 0) {
+    m.name = "box";
+    m.primitives = {Box{Vec3<double>(0.06, 0.04, 0.05)}};
+  } else {
+    m.name = "lying cylinder";
+    m.primitives = {Cylinder{0.04, 0.08}};
+    m.placement.rpy = Vec3<double>(std::numbers::pi / 2, 0, 0);
+  }
+  return place_on_table(m);
+}
+
+/// Simulated seconds per wall second over the timed part of a benchmark's iterations.
+class RealTimeFactor {
+ public:
+  void add(double simulated_s, std::chrono::steady_clock::duration wall) {
+    simulated_ += simulated_s;
+    wall_ += std::chrono::duration<double>(wall).count();
+  }
+  [[nodiscard]] double value() const { return wall_ > 0 ? simulated_ / wall_ : 0; }
+  void report(benchmark::State& state) const {
+    state.counters["real_time_factor"] = wall_ > 0 ? simulated_ / wall_ : 0;
+    state.counters["simulated_s"] = simulated_ / static_cast<double>(state.iterations());
+  }
+
+ private:
+  double simulated_ = 0, wall_ = 0;
+};
+
+template <class F>
+void timed(RealTimeFactor& rtf, double simulated_s, F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  rtf.add(simulated_s, std::chrono::steady_clock::now() - t0);
+}
+
+/// (a) The robot at rest beside an object resting on the table, from placement (reset, contact
+/// forming) through 2 s: the `world settle` workload.
+void BM_WorldSettle(benchmark::State& state) {
+  simbody::RobotWorld world(humanoid(), resting_object(static_cast<int>(state.range(0))));
+  const RigidTransform<double> X_WO = world.object_pose();
+  const Eigen::VectorXd q = world.q();
+  RealTimeFactor rtf;
+  for (auto _ : state) {
+    world.reset(q, X_WO);
+    timed(rtf, 2.0, [&] { world.step_to(2.0); });
+  }
+  rtf.report(state);
+  state.SetLabel(state.range(0) == 0 ? "box" : "lying cylinder");
+}
+BENCHMARK(BM_WorldSettle)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// (a) Once settled, one more simulated second per iteration.
+void BM_WorldAtRest(benchmark::State& state) {
+  simbody::RobotWorld world(humanoid(), resting_object(static_cast<int>(state.range(0))));
+  world.step_to(1.0);
+  RealTimeFactor rtf;
+  for (auto _ : state) timed(rtf, 1.0, [&] { world.step_to(world.time() + 1.0); });
+  rtf.report(state);
+  state.SetLabel(state.range(0) == 0 ? "box" : "lying cylinder");
+}
+BENCHMARK(BM_WorldAtRest)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// (c) Two hands lift a 1 kg box from its sides: the squeeze and the lift of the physics test's
+/// scenario (tests/simbody/humanoid_arms_test.cpp), the library's default 2 mm meshes. The approach
+/// is not timed.
+void BM_TwoHandsLiftBox(benchmark::State& state) {
+  RealTimeFactor squeeze, lift, both;
+  for (auto _ : state) {
+    state.PauseTiming();
+    test::TwoHandLiftScenario sc(humanoid());
+    sc.approach();
+    state.ResumeTiming();
+    sc.squeeze();
+    sc.lift();
+    state.PauseTiming();
+    for (const char* name : {"squeeze", "lift"}) {
+      const test::ScenarioPhase& p = *sc.phase(name);
+      const auto wall = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(p.wall_seconds));
+      (std::string(name) == "squeeze" ? squeeze : lift).add(p.t_end - p.t_begin, wall);
+      both.add(p.t_end - p.t_begin, wall);
+    }
+    state.counters["lift_m"] = sc.height_gained();
+    state.ResumeTiming();
+  }
+  both.report(state);
+  state.counters["squeeze_real_time_factor"] = squeeze.value();
+  state.counters["lift_real_time_factor"] = lift.value();
+}
+BENCHMARK(BM_TwoHandsLiftBox)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
