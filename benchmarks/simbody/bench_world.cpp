@@ -9,6 +9,7 @@
 
 #include "wbgrasp/geometry.hpp"
 #include "wbgrasp/io/robot_json.hpp"
+#include "simbody/scenario_palm_grasp.hpp"
 #include "simbody/scenario_two_hand_lift.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
@@ -86,6 +87,34 @@ void BM_WorldAtRest(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "box" : "lying cylinder");
 }
 BENCHMARK(BM_WorldAtRest)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// (b) One hand closes on a cylinder: the right hand's palm grasp from the top of an upright 5 cm
+/// cylinder, the closing (fingers curling until they press or close) and the lift of the physics
+/// test's scenario (tests/simbody/humanoid_palm_grasp_test.cpp). The approach is not timed.
+void BM_HandClosesOnCylinder(benchmark::State& state) {
+  RealTimeFactor close, lift, both;
+  for (auto _ : state) {
+    state.PauseTiming();
+    test::PalmGraspScenario sc(humanoid());
+    sc.approach();
+    state.ResumeTiming();
+    const test::PhaseTiming c = sc.close();
+    const test::PhaseTiming l = sc.lift();
+    state.PauseTiming();
+    auto wall = [](double s) {
+      return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+    };
+    close.add(c.simulated_seconds(), wall(c.wall_seconds));
+    lift.add(l.simulated_seconds(), wall(l.wall_seconds));
+    both.add(c.simulated_seconds() + l.simulated_seconds(), wall(c.wall_seconds + l.wall_seconds));
+    state.counters["lift_m"] = sc.object_height_gain();
+    state.ResumeTiming();
+  }
+  both.report(state);
+  state.counters["close_real_time_factor"] = close.value();
+  state.counters["lift_real_time_factor"] = lift.value();
+}
+BENCHMARK(BM_HandClosesOnCylinder)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 /// (c) Two hands lift a 1 kg box from its sides: the squeeze and the lift of the physics test's
 /// scenario (tests/simbody/humanoid_arms_test.cpp), the library's default 2 mm meshes. The approach
