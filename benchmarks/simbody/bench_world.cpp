@@ -7,10 +7,10 @@
 #include <chrono>
 #include <filesystem>
 
-#include "wbgrasp/geometry.hpp"
-#include "wbgrasp/io/robot_json.hpp"
 #include "simbody/scenario_palm_grasp.hpp"
 #include "simbody/scenario_two_hand_lift.hpp"
+#include "wbgrasp/geometry.hpp"
+#include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
 namespace {

@@ -142,7 +142,8 @@ int run_settle(const SettleOptions& opt) {
     j["support_spheres"] = world.object_support_spheres();
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << placed.model.name << "  (" << opt.object << ")  " << (settled ? "settled" : "NOT settled: " + reason) << "\n"
+    std::cout << placed.model.name << "  (" << opt.object << ")  " << (settled ? "settled" : "NOT settled: " + reason)
+              << "\n"
               << "  final pose     position " << vec(X_end.p) << " m  rpy " << vec(rpy_deg) << " deg\n"
               << "  displacement   " << num(displacement) << " m, turned " << num(rotation * 180 / std::numbers::pi)
               << " deg in " << num(opt.seconds) << " s\n"

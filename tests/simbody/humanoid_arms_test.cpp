@@ -129,14 +129,14 @@ namespace {
 /// palm; the targets are the start pose. What happened over `seconds`.
 struct ArmLengthRun {
   double mass = 0;
-  double lever = 0;                ///< m, horizontal distance shoulder to block centre
-  double static_torque = 0;        ///< N m, the model's gravity torque of arm and block about the flexion axis
-  double z0 = 0, z_end = 0;        ///< m, the block's centre
-  double max_sag = 0;              ///< rad, largest drop of the shoulder flexion angle below its target
-  double tau_max = 0, tau_end = 0; ///< N m, shoulder flexion servo torque (largest |.|, last sample)
-  double effort = 0;               ///< N m, shoulder flexion effort
-  double t_saturated = -1;         ///< s, first sample with the flexion servo at its effort
-  double t_table = -1;             ///< s, first sample with the block on the table
+  double lever = 0;                 ///< m, horizontal distance shoulder to block centre
+  double static_torque = 0;         ///< N m, the model's gravity torque of arm and block about the flexion axis
+  double z0 = 0, z_end = 0;         ///< m, the block's centre
+  double max_sag = 0;               ///< rad, largest drop of the shoulder flexion angle below its target
+  double tau_max = 0, tau_end = 0;  ///< N m, shoulder flexion servo torque (largest |.|, last sample)
+  double effort = 0;                ///< N m, shoulder flexion effort
+  double t_saturated = -1;          ///< s, first sample with the flexion servo at its effort
+  double t_table = -1;              ///< s, first sample with the block on the table
   bool table_end = false, hand_end = false;
   double wall = 0, seconds = 0;
 };
@@ -164,7 +164,8 @@ ArmLengthRun arm_length(double mass, double seconds) {
   REQUIRE(up.z() > 0.999);  // the palm faces up
   double palm_thickness = 0;
   for (const auto& s : robot.link(palm).spheres)
-    palm_thickness = std::max(palm_thickness, s.p_LC.dot(test::TwoHandLiftScenario::palm_normal_P(Side::right)) + s.radius);
+    palm_thickness =
+        std::max(palm_thickness, s.p_LC.dot(test::TwoHandLiftScenario::palm_normal_P(Side::right)) + s.radius);
   // the block 0.5 mm above the palm's surface, over its palm point
   const Vec3<double> c = palm_point(robot, data, Side::right) + up * (palm_thickness + half.z() + 5e-4);
 
@@ -218,7 +219,8 @@ std::string describe(const ArmLengthRun& r) {
 }  // namespace
 
 // About 5 s of wall time in Release on a loaded 2-core machine.
-TEST_CASE("humanoid arms: at arm's length the right arm holds 1 kg on its palm but not 6 kg, which falls to the table") {
+TEST_CASE(
+    "humanoid arms: at arm's length the right arm holds 1 kg on its palm but not 6 kg, which falls to the table") {
   // 3.2.1: 21 N m at the shoulder is the arm's own weight held out (about 9.6 N m) plus 11.3 N m,
   // a 2.27 kg load at 0.51 m. At the palm, 0.58 m out, 1 kg needs about 15.4 N m, 6 kg about 44 N m.
   const ArmLengthRun light = arm_length(1.0, 1.5);
@@ -244,5 +246,5 @@ TEST_CASE("humanoid arms: at arm's length the right arm holds 1 kg on its palm b
   CHECK(heavy.z0 - heavy.z_end > 0.2);                    // the block drops to the table
   CHECK(heavy.t_table > 0);
   CHECK(heavy.table_end);
-  CHECK(heavy.z_end < 0.03 + 1e-3);                      // resting on the table (half height 3 cm)
+  CHECK(heavy.z_end < 0.03 + 1e-3);  // resting on the table (half height 3 cm)
 }

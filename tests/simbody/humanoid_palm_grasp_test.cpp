@@ -14,7 +14,9 @@
 using namespace wbgrasp;
 
 namespace {
-bool has(const std::vector<BodyPart>& parts, BodyPart p) { return std::find(parts.begin(), parts.end(), p) != parts.end(); }
+bool has(const std::vector<BodyPart>& parts, BodyPart p) {
+  return std::find(parts.begin(), parts.end(), p) != parts.end();
+}
 }  // namespace
 
 // 120-160 s of wall time in Release on the shared 2-core machine: closing (0.9 s simulated) and holding
@@ -84,10 +86,9 @@ TEST_CASE(
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   MESSAGE("lifted " << lifted << " m (the object re-seated by " << s.settle_shift() << " m in the palm's frame in the "
                     << o.lift_settle_seconds << " s after the arm stopped), " << held
-                    << " m after the hold; slip in the palm over 3 s " << s.slip()
-                    << " m (largest " << s.max_slip() << " m); forces at the end " << held_forces[0] << " "
-                    << held_forces[1] << " " << held_forces[2] << " " << held_forces[3] << " " << held_forces[4]
-                    << " N");
+                    << " m after the hold; slip in the palm over 3 s " << s.slip() << " m (largest " << s.max_slip()
+                    << " m); forces at the end " << held_forces[0] << " " << held_forces[1] << " " << held_forces[2]
+                    << " " << held_forces[3] << " " << held_forces[4] << " N");
   MESSAGE("real-time factors: approach " << approach.real_time_factor() << " (" << approach.wall_seconds
                                          << " s wall), closing " << close.real_time_factor() << " ("
                                          << close.wall_seconds << " s), lifting " << lift.real_time_factor() << " ("

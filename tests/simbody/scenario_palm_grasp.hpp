@@ -31,9 +31,9 @@ namespace wbgrasp::test {
 
 /// The numbers of the scenario. Lengths in m, times in simulated s, angles in rad.
 struct PalmGraspOptions {
-  double radius = 0.025;                   ///< the cylinder's radius (5 cm across)
-  double height = 0.10;                    ///< the cylinder's height, standing upright
-  Eigen::Vector2d position_xy{0.10, 0.30}; ///< world x, y of its axis on the table
+  double radius = 0.025;                    ///< the cylinder's radius (5 cm across)
+  double height = 0.10;                     ///< the cylinder's height, standing upright
+  Eigen::Vector2d position_xy{0.10, 0.30};  ///< world x, y of its axis on the table
   /// Direction the fingers point, as a world yaw (pi/2: +y, away from the robot). The palm faces
   /// down; the thumb, on the palm's +y side, then lies to the robot's left of the fingers.
   double finger_yaw = std::numbers::pi / 2;
@@ -45,18 +45,18 @@ struct PalmGraspOptions {
   /// within 50 ms of the lift.
   double axis_offset = -0.005;
   double lateral_offset = 0.02;
-  double press = 0.0005;            ///< grasp pose: the palm surface this far below the cylinder's top
-  double approach_clearance = 0.04; ///< approach pose: the palm surface this far above the top
-  double lift_height = 0.10;        ///< the palm raised this far by lift()
-  double approach_seconds = 0.8;    ///< the arm targets' ramp from the approach to the grasp pose
-  double lift_seconds = 1.0;        ///< the ramp of the lift
-  double settle_seconds = 0.2;      ///< stepped after the approach ramp
+  double press = 0.0005;             ///< grasp pose: the palm surface this far below the cylinder's top
+  double approach_clearance = 0.04;  ///< approach pose: the palm surface this far above the top
+  double lift_height = 0.10;         ///< the palm raised this far by lift()
+  double approach_seconds = 0.8;     ///< the arm targets' ramp from the approach to the grasp pose
+  double lift_seconds = 1.0;         ///< the ramp of the lift
+  double settle_seconds = 0.2;       ///< stepped after the approach ramp
   /// Stepped after the lift ramp, part of lift(): the object re-seats in the hand (up to about
   /// 1 cm in the palm's frame) while the fingers' forces, which fall when the table lets go, come
   /// back to the level; a second is enough, and hold() then sees a settled grasp.
   double lift_settle_seconds = 1.0;
-  double close_timeout = 2.0;       ///< close() gives up after this long
-  double close_settle = 0.3;        ///< close(): stepped on once no finger curls any more
+  double close_timeout = 2.0;  ///< close() gives up after this long
+  double close_settle = 0.3;   ///< close(): stepped on once no finger curls any more
   Preshape preshape = Preshape::c_shape;
   GraspForce force = GraspForce::high;
   simbody::WorldOptions world{};
@@ -73,9 +73,7 @@ struct PhaseTiming {
   int steps = 0;
   [[nodiscard]] double simulated_seconds() const { return t_end - t_begin; }
   /// Simulated seconds per wall second.
-  [[nodiscard]] double real_time_factor() const {
-    return wall_seconds > 0 ? simulated_seconds() / wall_seconds : 0;
-  }
+  [[nodiscard]] double real_time_factor() const { return wall_seconds > 0 ? simulated_seconds() / wall_seconds : 0; }
 };
 
 /// A planned arm pose: the right arm's angles and how well inverse kinematics met the targets.

@@ -36,14 +36,14 @@ struct TwoHandLiftOptions {
   /// Full box size, m: x across (between the palms), y depth, z height. 0.25 x 0.10 x 0.15 m is
   /// 3.75e-3 m^3, 1.00125 kg at the library's density of 267 kg/m^3.
   Vec3<double> box_size{0.25, 0.10, 0.15};
-  Eigen::Vector2d box_xy{0.0, 0.22};  ///< m, where the box stands (its centre) on the table
-  double palm_height = 0.075;         ///< m above the table of the palm points while grasping
-  double approach_gap = 0.03;         ///< m between each palm's surface and the box face on approach
-  double squeeze_depth = 0.01;        ///< m: each palm's target this far inside its box face
-  double lift_height = 0.12;          ///< m the palm targets rise
-  double approach_seconds = 1.5;      ///< the targets move to the approach pose within this
-  double settle_seconds = 0.3;        ///< then stay there this long
-  double squeeze_seconds = 0.4;       ///< the targets move inside the faces within this
+  Eigen::Vector2d box_xy{0.0, 0.22};    ///< m, where the box stands (its centre) on the table
+  double palm_height = 0.075;           ///< m above the table of the palm points while grasping
+  double approach_gap = 0.03;           ///< m between each palm's surface and the box face on approach
+  double squeeze_depth = 0.01;          ///< m: each palm's target this far inside its box face
+  double lift_height = 0.12;            ///< m the palm targets rise
+  double approach_seconds = 1.5;        ///< the targets move to the approach pose within this
+  double settle_seconds = 0.3;          ///< then stay there this long
+  double squeeze_seconds = 0.4;         ///< the targets move inside the faces within this
   double squeeze_settle_seconds = 0.2;  ///< then stay this long before lifting
   double lift_seconds = 1.2;            ///< the targets rise within this
   double lift_settle_seconds = 0.2;     ///< then stay this long (the hold starts after it)
@@ -85,7 +85,9 @@ struct TwoHandLiftScenario {
   }
 
   explicit TwoHandLiftScenario(const RobotModel& robot_model, TwoHandLiftOptions opts = {})
-      : robot(robot_model), options(std::move(opts)), box(make_box(options)),
+      : robot(robot_model),
+        options(std::move(opts)),
+        box(make_box(options)),
         world(robot, box, options.world, options.hands) {
     if (options.servo_k_p > 0 && options.servo_saturation_speed > 0)
       world.simulation().set_servo_gains(options.servo_k_p, options.servo_saturation_speed);
@@ -105,20 +107,20 @@ struct TwoHandLiftScenario {
   TwoHandLiftOptions options;
   PlacedObject box;
   simbody::RobotWorld world;
-  double start_height = 0;                    ///< m, the box's centre at the start
-  std::array<double, 2> palm_thickness{};     ///< m, palm point to the palm's inner surface, per side
-  Eigen::VectorXd q_start;                    ///< the start configuration (neutral)
-  Eigen::VectorXd q_approach, q_squeeze;      ///< arm targets of the phases (hands: neutral)
-  std::vector<Eigen::VectorXd> q_lift;        ///< the lift's waypoints, last = top
-  double worst_ik_error = 0;                  ///< m or rad, the largest palm error of the IK poses
+  double start_height = 0;                 ///< m, the box's centre at the start
+  std::array<double, 2> palm_thickness{};  ///< m, palm point to the palm's inner surface, per side
+  Eigen::VectorXd q_start;                 ///< the start configuration (neutral)
+  Eigen::VectorXd q_approach, q_squeeze;   ///< arm targets of the phases (hands: neutral)
+  std::vector<Eigen::VectorXd> q_lift;     ///< the lift's waypoints, last = top
+  double worst_ik_error = 0;               ///< m or rad, the largest palm error of the IK poses
 
   // ---- what happened
   std::vector<ScenarioPhase> phases;
   /// The box's origin in each palm's frame at the start of the hold (the first hold() call).
   std::array<Vec3<double>, 2> hold_reference{};
   bool holding = false;
-  double max_slip = 0;        ///< m, the largest displacement of the box in either palm's frame during hold()
-  double hold_min_height = 0; ///< m, the lowest box centre seen during hold()
+  double max_slip = 0;             ///< m, the largest displacement of the box in either palm's frame during hold()
+  double hold_min_height = 0;      ///< m, the lowest box centre seen during hold()
   double max_shoulder_torque = 0;  ///< N m, the largest |servo torque| of the four shoulder joints seen
 
   // ---- geometry
@@ -238,8 +240,7 @@ struct TwoHandLiftScenario {
       const double t_end = world.time() + seconds;
       while (world.time() < t_end - 1e-12) {
         step(std::min(t_end, world.time() + sample));
-        for (Side s : both_sides)
-          max_slip = std::max(max_slip, (box_in_palm(s) - hold_reference[index_of(s)]).norm());
+        for (Side s : both_sides) max_slip = std::max(max_slip, (box_in_palm(s) - hold_reference[index_of(s)]).norm());
         hold_min_height = std::min(hold_min_height, box_height());
       }
     });

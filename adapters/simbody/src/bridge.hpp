@@ -153,7 +153,7 @@ struct WorldSettings {
   /// Material of the support spheres (against the table's): stiff, so that a 20 kg object sinks
   /// about 0.1 mm.
   MaterialSpec support_material{1e9, 100, 0.75, 0.5, 0};
-  double support_radius = 0.002;   ///< m, of a support sphere (at most half a box's smallest half extent)
+  double support_radius = 0.002;  ///< m, of a support sphere (at most half a box's smallest half extent)
   /// m: a cylinder's rim spheres are close enough that the polygon of their centres departs from
   /// the circle by at most this (so a lying cylinder rolls smoothly: the bumps are shallower than
   /// the contact's own compression); m = pi sqrt(R / (2 bump)) spheres per rim, at least 24.

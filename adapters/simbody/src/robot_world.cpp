@@ -42,7 +42,8 @@ void RobotWorld::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
     throw std::invalid_argument("RobotWorld::move_joints_to: " + std::to_string(q_d.size()) + " targets for " +
                                 std::to_string(robot_.configuration_size()) + " joints");
   Eigen::VectorXd values(static_cast<Eigen::Index>(non_hand_joints_.size()));
-  for (std::size_t k = 0; k < non_hand_joints_.size(); ++k) values[static_cast<Eigen::Index>(k)] = q_d[non_hand_joints_[k]];
+  for (std::size_t k = 0; k < non_hand_joints_.size(); ++k)
+    values[static_cast<Eigen::Index>(k)] = q_d[non_hand_joints_[k]];
   world_.move_joints_to(non_hand_joints_, values, seconds);
 }
 

@@ -189,7 +189,8 @@ struct World::Impl {
         }
       } else if (p.kind == PrimitiveKind::cylinder) {
         const double r = std::min({settings.support_radius, 0.5 * p.radius, 0.5 * p.half_length});
-        const int m = std::max(24, static_cast<int>(std::ceil(Pi * std::sqrt((p.radius - r) / (2 * settings.support_bump)))));
+        const int m =
+            std::max(24, static_cast<int>(std::ceil(Pi * std::sqrt((p.radius - r) / (2 * settings.support_bump)))));
         for (int end = -1; end <= 1; end += 2)
           for (int i = 0; i < m; ++i) {
             const double a = 2 * Pi * i / m;
@@ -354,7 +355,8 @@ struct World::Impl {
         add_supports(body, object, support_cliques, surfaces);
       }
       // spheres are analytic against the table either way: with supports they stay out of mesh_vs_table
-      add_primitives(body, object, object_mat, cliques, Owner::object, 0, true, surfaces, supports ? &mesh_vs_table : nullptr);
+      add_primitives(body, object, object_mat, cliques, Owner::object, 0, true, surfaces,
+                     supports ? &mesh_vs_table : nullptr);
       object_body = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
       has_object = true;
       record(object_body, surfaces);

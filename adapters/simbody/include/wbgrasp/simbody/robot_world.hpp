@@ -101,7 +101,7 @@ class RobotWorld {
  private:
   RobotModel robot_;
   World world_;
-  std::array<int, 2> hands_{};            ///< simbody::World hand index per side
+  std::array<int, 2> hands_{};             ///< simbody::World hand index per side
   std::array<HandCommand, 2> commands_{};  ///< the last command per side
   std::vector<int> non_hand_joints_;       ///< q indices the arm targets set
 };
