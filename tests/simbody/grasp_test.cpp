@@ -10,7 +10,7 @@
 #include <numbers>
 #include <vector>
 
-#include "../../adapters/simbody/src/bridge.hpp"
+#include "test_links.hpp"
 #include "wbgrasp/simbody/world.hpp"
 
 using namespace wbgrasp;
@@ -30,19 +30,9 @@ constexpr double kFingerLink = 0.03, kFingerBase = 0.045;  // m: phalanx length,
 
 bridge::LinkSpec revolute(int parent, const M3& R_PJ, const V& p_PJ, const V& axis, double mass, const V& com,
                           double effort, int body_part) {
-  bridge::LinkSpec L;
-  L.parent = parent;
-  L.joint = bridge::JointKind::revolute;
-  L.X_PJ = {R_PJ, p_PJ};
-  L.axis_J = axis;
-  L.q_min = -kPi;
-  L.q_max = kPi;
-  L.max_effort = effort;
-  L.mass.mass = mass;
-  L.mass.com = com;
-  L.mass.inertia_com = M3::Identity() * mass * 1e-4;
-  L.body_part = body_part;
-  return L;
+  return test::test_link(
+      parent, bridge::JointKind::revolute, R_PJ, p_PJ, axis,
+      {.mass = mass, .com = com, .inertia = M3::Identity() * mass * 1e-4, .effort = effort, .body_part = body_part});
 }
 
 struct Gripper {
@@ -56,10 +46,7 @@ Gripper gripper() {
   Gripper g;
   bridge::RobotSpec& r = g.robot;
   r.X_W0.p = kShoulder;
-  bridge::LinkSpec base;
-  base.mass.mass = 1;
-  base.mass.inertia_com = M3::Identity() * 1e-3;
-  r.links.push_back(base);
+  r.links.push_back(test::test_base_link());
   r.links.push_back(revolute(0, M3::Identity(), V::Zero(), V::UnitX(), 1.0, V(0, 0.15, 0), 11.3, kUpperArm));
   r.links.push_back(revolute(1, M3::Identity(), V(0, kUpper, 0), V::UnitX(), 0.7, V(0, 0.12, 0), 8.0, kForearm));
   r.links.push_back(revolute(2, M3::Identity(), V(0, kFore, 0), V::UnitX(), 0.3, V(0, 0, -0.01), 4.0, kHand));

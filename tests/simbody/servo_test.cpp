@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "../../adapters/simbody/src/bridge.hpp"
+#include "test_links.hpp"
 #include "wbgrasp/simbody/world.hpp"
 
 using namespace wbgrasp;
@@ -22,27 +22,11 @@ constexpr double kPi = std::numbers::pi;
 
 /// A link on a revolute joint about x of its parent's frame shifted by p_PJ, a point-like mass at com.
 bridge::LinkSpec x_joint(int parent, const V& p_PJ, double mass, const V& com, double effort) {
-  bridge::LinkSpec L;
-  L.parent = parent;
-  L.joint = bridge::JointKind::revolute;
-  L.X_PJ.p = p_PJ;
-  L.axis_J = V::UnitX();
-  L.q_min = -kPi;
-  L.q_max = kPi;
-  L.max_effort = effort;
-  L.mass.mass = mass;
-  L.mass.com = com;
-  L.mass.inertia_com = M3::Identity() * 1e-4;
-  return L;
+  return test::test_link(parent, bridge::JointKind::revolute, M3::Identity(), p_PJ, V::UnitX(),
+                         {.mass = mass, .com = com, .inertia = M3::Identity() * 1e-4, .effort = effort});
 }
 
-bridge::LinkSpec base_link() {
-  bridge::LinkSpec L;
-  L.name = "base";
-  L.mass.mass = 1;
-  L.mass.inertia_com = M3::Identity() * 1e-3;
-  return L;
-}
+bridge::LinkSpec base_link() { return test::test_base_link(); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-#include "../../adapters/simbody/src/bridge.hpp"
+#include "test_links.hpp"
 #include "wbgrasp/simbody/world.hpp"
 
 using namespace wbgrasp;
@@ -110,18 +110,8 @@ std::vector<RigidTransform<double>> contract_fk(const bridge::RobotSpec& robot, 
 }
 
 bridge::LinkSpec link(int parent, bridge::JointKind joint, const M3& R_PJ, const V& p_PJ, const V& axis, double mass) {
-  bridge::LinkSpec L;
-  L.parent = parent;
-  L.joint = joint;
-  L.X_PJ = {R_PJ, p_PJ};
-  L.axis_J = axis.normalized();
-  L.q_min = -kPi;
-  L.q_max = kPi;
-  L.max_effort = 10;
-  L.mass.mass = mass;
-  L.mass.com = V(0.01, -0.02, 0.1);
-  L.mass.inertia_com = M3(V(2e-3, 3e-3, 1e-3).asDiagonal());
-  return L;
+  return test::test_link(parent, joint, R_PJ, p_PJ, axis,
+                         {.mass = mass, .com = V(0.01, -0.02, 0.1), .inertia = M3(V(2e-3, 3e-3, 1e-3).asDiagonal())});
 }
 
 /// A three-joint arm on a welded base, with a fixed end link, a sphere on every link.
