@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/io/json_text.hpp"
+#include "wbgrasp/io/result.hpp"
 
 namespace wbgrasp::tool {
 
@@ -25,6 +27,17 @@ inline int finish_output() {
   if (std::cout) return exit_ok;
   report("cannot write to standard output");
   return exit_failed;
+}
+
+/// The value of a file read, or nullopt after reporting the read's error (its message names the
+/// file, the field and the value); the caller then exits with exit_bad_input.
+template <class T>
+std::optional<T> read_or_report(io::Result<T> read) {
+  if (!read) {
+    report(read.error().message);
+    return std::nullopt;
+  }
+  return std::move(read).value();
 }
 
 inline io::Json json_vec(const Vec3<double>& v) { return io::Json::array({v.x(), v.y(), v.z()}); }

@@ -113,13 +113,10 @@ int run_info(const InfoOptions& opt) {
   std::vector<ObjectModel> models;
   bool bad = false;
   for (const std::string& file : opt.files) {
-    io::Result<ObjectModel> m = io::read_object(file);
-    if (!m) {
-      report(m.error().message);
+    if (std::optional<ObjectModel> m = read_or_report(io::read_object(file)))
+      models.push_back(std::move(*m));
+    else
       bad = true;
-      continue;
-    }
-    models.push_back(std::move(m).value());
   }
   if (bad) return exit_bad_input;
 

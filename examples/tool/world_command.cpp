@@ -59,18 +59,12 @@ int run_settle(const SettleOptions& opt) {
     report("--seconds: must be in (0, 600], got " + num(opt.seconds));
     return exit_bad_input;
   }
-  io::Result<ObjectModel> model = io::read_object(opt.object);
-  if (!model) {
-    report(model.error().message);
-    return exit_bad_input;
-  }
+  std::optional<ObjectModel> model = read_or_report(io::read_object(opt.object));
+  if (!model) return exit_bad_input;
   const std::string robot_file = opt.robot.empty() ? default_robot_path() : opt.robot;
-  io::Result<RobotModel> robot = io::read_robot(robot_file);
-  if (!robot) {
-    report(robot.error().message);
-    return exit_bad_input;
-  }
-  const PlacedObject placed = place_on_table(std::move(model).value());
+  const std::optional<RobotModel> robot = read_or_report(io::read_robot(robot_file));
+  if (!robot) return exit_bad_input;
+  const PlacedObject placed = place_on_table(std::move(*model));
   const Eigen::VectorXd q_rest = robot.value().neutral_configuration();
   if (const auto problem = placement_problem(robot.value(), q_rest, placed)) {
     report(opt.object + ": " + problem->field + ": cannot be placed: " + problem->reason);
