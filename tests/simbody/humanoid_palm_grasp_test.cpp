@@ -24,7 +24,7 @@ bool has(const std::vector<BodyPart>& parts, BodyPart p) {
 // In the default run (label physics-long); the sanitizer run skips it (10x slower there; the
 // shorter grasp and humanoid tests cover the same code).
 TEST_CASE(
-    "Humanoid palm grasp: the right hand closes on an upright 5 cm cylinder from the top, lifts it 10 cm and holds "
+    "Humanoid palm grasp: the right hand closes on an upright 5 cm cylinder from the top and lifts it 10 cm and holds "
     "it 3 s with less than 2 mm of slip" *
     doctest::test_suite("physics-long")) {
   const auto wall0 = std::chrono::steady_clock::now();
