@@ -6,12 +6,21 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <random>
 #include <vector>
 
 #include "wbgrasp/geometry/shapes.hpp"
+#include "wbgrasp/io/robot_json.hpp"
 
 namespace wbgrasp::bench {
+
+/// The shipped humanoid (examples/data/robot/humanoid.json), loaded once.
+inline const RobotModel& humanoid() {
+  static const RobotModel m =
+      io::read_robot(std::filesystem::path(__FILE__).parent_path() / "../examples/data/robot/humanoid.json").value();
+  return m;
+}
 
 /// Seeded random draws (std::mt19937_64, so the same seed gives the same inputs everywhere).
 class Random {

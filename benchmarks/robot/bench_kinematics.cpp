@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "fixtures.hpp"
 #include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/robot.hpp"
 
@@ -14,11 +15,7 @@ namespace {
 
 using namespace wbgrasp;
 
-const RobotModel& humanoid() {
-  static const RobotModel m =
-      io::read_robot(std::filesystem::path(__FILE__).parent_path() / "../../examples/data/robot/humanoid.json").value();
-  return m;
-}
+using bench::humanoid;
 
 /// 256 seeded random in-limit configurations.
 const std::vector<VectorX<double>>& configurations() {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "fixtures.hpp"
 #include "simbody/scenario_palm_grasp.hpp"
 #include "simbody/scenario_two_hand_lift.hpp"
 #include "wbgrasp/geometry.hpp"
@@ -17,11 +18,7 @@ namespace {
 
 using namespace wbgrasp;
 
-const RobotModel& humanoid() {
-  static const RobotModel m =
-      io::read_robot(std::filesystem::path(__FILE__).parent_path() / "../../examples/data/robot/humanoid.json").value();
-  return m;
-}
+using bench::humanoid;
 
 PlacedObject resting_object(int which) {
   ObjectModel m;
@@ -40,9 +37,9 @@ PlacedObject resting_object(int which) {
 /// Simulated seconds per wall second over the timed part of a benchmark's iterations.
 class RealTimeFactor {
  public:
-  void add(double simulated_s, std::chrono::steady_clock::duration wall) {
+  void add(double simulated_s, double wall_s) {
     simulated_ += simulated_s;
-    wall_ += std::chrono::duration<double>(wall).count();
+    wall_ += wall_s;
   }
   [[nodiscard]] double value() const { return wall_ > 0 ? simulated_ / wall_ : 0; }
   void report(benchmark::State& state) const {
@@ -58,7 +55,7 @@ template <class F>
 void timed(RealTimeFactor& rtf, double simulated_s, F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
-  rtf.add(simulated_s, std::chrono::steady_clock::now() - t0);
+  rtf.add(simulated_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 /// (a) The robot at rest beside an object resting on the table, from placement (reset, contact
@@ -101,12 +98,9 @@ void BM_HandClosesOnCylinder(benchmark::State& state) {
     const test::PhaseTiming c = sc.close();
     const test::PhaseTiming l = sc.lift();
     state.PauseTiming();
-    auto wall = [](double s) {
-      return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
-    };
-    close.add(c.simulated_seconds(), wall(c.wall_seconds));
-    lift.add(l.simulated_seconds(), wall(l.wall_seconds));
-    both.add(c.simulated_seconds() + l.simulated_seconds(), wall(c.wall_seconds + l.wall_seconds));
+    close.add(c.simulated_seconds(), c.wall_seconds);
+    lift.add(l.simulated_seconds(), l.wall_seconds);
+    both.add(c.simulated_seconds() + l.simulated_seconds(), c.wall_seconds + l.wall_seconds);
     state.counters["lift_m"] = sc.object_height_gain();
     state.ResumeTiming();
   }
@@ -129,12 +123,10 @@ void BM_TwoHandsLiftBox(benchmark::State& state) {
     sc.squeeze();
     sc.lift();
     state.PauseTiming();
-    for (const char* name : {"squeeze", "lift"}) {
-      const test::ScenarioPhase& p = *sc.phase(name);
-      const auto wall = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-          std::chrono::duration<double>(p.wall_seconds));
-      (std::string(name) == "squeeze" ? squeeze : lift).add(p.t_end - p.t_begin, wall);
-      both.add(p.t_end - p.t_begin, wall);
+    for (RealTimeFactor* rtf : {&squeeze, &lift}) {
+      const test::ScenarioPhase& p = *sc.phase(rtf == &squeeze ? "squeeze" : "lift");
+      rtf->add(p.t_end - p.t_begin, p.wall_seconds);
+      both.add(p.t_end - p.t_begin, p.wall_seconds);
     }
     state.counters["lift_m"] = sc.height_gained();
     state.ResumeTiming();
