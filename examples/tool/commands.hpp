@@ -14,4 +14,7 @@ void add_object_command(CLI::App& app, std::function<int()>& action);
 /// Registers `world` and its subcommands (world_command.cpp).
 void add_world_command(CLI::App& app, std::function<int()>& action);
 
+/// Registers `demo` and its subcommands: record, show (demo_command.cpp).
+void add_demo_command(CLI::App& app, std::function<int()>& action);
+
 }  // namespace wbgrasp::tool

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -39,6 +41,23 @@ std::optional<T> read_or_report(io::Result<T> read) {
   }
   return std::move(read).value();
 }
+
+/// A file of the shipped data (examples/data): under $WBGRASP_DATA if set, else the installed data
+/// beside the tool (../share/wbgrasp/data), else the source tree the tool was built from.
+inline std::string data_file(const std::filesystem::path& rel) {
+  namespace fs = std::filesystem;
+  if (const char* d = std::getenv("WBGRASP_DATA"); d != nullptr && *d != 0) return (fs::path(d) / rel).string();
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "wbgrasp" / "data" / rel;
+    if (fs::exists(installed, ec)) return installed.string();
+  }
+  return (fs::path(WBGRASP_SOURCE_DATA_DIR) / rel).string();
+}
+
+/// The shipped robot (used when --robot is not given).
+inline std::string default_robot_path() { return data_file(std::filesystem::path("robot") / "humanoid.json"); }
 
 inline io::Json json_vec(const Vec3<double>& v) { return io::Json::array({v.x(), v.y(), v.z()}); }
 

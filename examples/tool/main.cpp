@@ -41,6 +41,7 @@ int run(int argc, char** argv) {
   std::function<int()> action;
   add_object_command(app, action);
   add_world_command(app, action);
+  add_demo_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

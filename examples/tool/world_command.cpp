@@ -40,20 +40,6 @@ struct SettleOptions {
   bool json = false;
 };
 
-/// The shipped robot: --robot, else $WBGRASP_DATA/robot/humanoid.json, else the installed data
-/// beside the tool (../share/wbgrasp/data), else the source tree the tool was built from.
-std::string default_robot_path() {
-  const fs::path rel = fs::path("robot") / "humanoid.json";
-  if (const char* d = std::getenv("WBGRASP_DATA"); d != nullptr && *d != 0) return (fs::path(d) / rel).string();
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "wbgrasp" / "data" / rel;
-    if (fs::exists(installed, ec)) return installed.string();
-  }
-  return (fs::path(WBGRASP_SOURCE_DATA_DIR) / rel).string();
-}
-
 int run_settle(const SettleOptions& opt) {
   if (!(opt.seconds > 0) || opt.seconds > 600) {
     report("--seconds: must be in (0, 600], got " + num(opt.seconds));

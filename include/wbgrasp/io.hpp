@@ -1,5 +1,5 @@
-// wbgrasp: the io module: JSON file formats (objects now; robots, demonstrations, sequences,
-// databases and results as the stages land), errors as values, atomic writes.
+// wbgrasp: the io module: JSON file formats (objects, robots, demonstration streams and grasp
+// sequences now; databases and results as the stages land), errors as values, atomic writes.
 #pragma once
 
 #include "wbgrasp/io/atomic_write.hpp"
@@ -8,3 +8,5 @@
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/result.hpp"
 #include "wbgrasp/io/robot_json.hpp"
+#include "wbgrasp/io/sequence_json.hpp"
+#include "wbgrasp/io/stream_json.hpp"
