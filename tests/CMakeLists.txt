@@ -24,6 +24,7 @@ function(wbgrasp_test_module dir)
 endfunction()
 
 wbgrasp_test_module(concepts)
+wbgrasp_test_module(demonstration)
 wbgrasp_test_module(geometry)
 wbgrasp_test_module(io)
 wbgrasp_test_module(robot)

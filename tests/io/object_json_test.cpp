@@ -233,7 +233,7 @@ TEST_CASE("parse_object: every malformed file gives one line naming the file, th
        "mug.json: primitives[0].length: must be > 0, got 0"},
       {with(R"({"shape": "box", "size": [0.2, -0.02, 0.25]})"),
        "mug.json: primitives[0].size[1]: must be > 0, got -0.02"},
-      {with(R"({"shape": "box", "size": [0.2, 0.02, -0.0]})"), "mug.json: primitives[0].size[2]: must be > 0, got -0"},
+      {with(R"({"shape": "box", "size": [0.2, 0.02, -0.0]})"), "mug.json: primitives[0].size[2]: must be > 0, got -0.0"},
       {with(sphere, R"("density": 0)"), "mug.json: density: must be > 0, got 0"},
       {with(sphere, R"("density": -267)"), "mug.json: density: must be > 0, got -267"},
       {with(R"({"shape": "sphere", "radius": "NaN"})"),

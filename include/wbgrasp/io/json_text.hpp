@@ -27,9 +27,11 @@ using Json = nlohmann::ordered_json;
 
 /// The shortest decimal text that reads back as exactly v ("0.02", "267", "1e-05"); "nan",
 /// "inf" and "-inf" for non-finite values (which no io file may hold, but messages may show).
+/// Negative zero is "-0.0": JSON readers take "-0" for the integer 0 and would lose its sign.
 inline std::string format_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (v == 0 && std::signbit(v)) return "-0.0";
   std::array<char, 64> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
   return {buf.data(), r.ptr};
