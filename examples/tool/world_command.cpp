@@ -21,6 +21,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
+#include "wbgrasp/geometry/table.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/robot/placement_check.hpp"
@@ -84,10 +85,17 @@ int run_settle(const SettleOptions& opt) {
   for (const simbody::ContactRecord& c : world.contacts())
     if (c.kind == simbody::ContactKind::object_link || c.kind == simbody::ContactKind::object_fixture)
       others.insert(c.body_part >= 0 ? std::string(name_of(static_cast<BodyPart>(c.body_part))) : "a fixture");
-  const bool settled = moved_last < 1e-3 && others.empty();
-  // why not, in words: the object keeps moving (it rolls or slides) or something holds it up
+  // the centre of mass must still be over the table top: an object launched off the table is
+  // at rest on nothing the world models, not settled
+  const Table table;
+  const Vec3<double> com = X_end.p;
+  const bool on_table = com.z() > 0 && std::abs(com.x()) <= table.half_width && com.y() >= 0 && com.y() <= table.depth;
+  const bool settled = moved_last < 1e-3 && others.empty() && on_table;
+  // why not, in words: the object keeps moving (it rolls or slides), something holds it up, or it left the table
   std::string reason;
-  if (moved_last >= 1e-3)
+  if (!on_table)
+    reason = "left the table top: its centre of mass is at " + vec(com) + " m (the simulation launched it)";
+  if (moved_last >= 1e-3 && on_table)
     reason = "still moving: " + num(moved_last * 1e3) + " mm in the last second, turning at up to " +
              num(max_angular_last) + " rad/s (rolling or sliding on the table)";
   if (!others.empty()) {
