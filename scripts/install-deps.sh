@@ -9,6 +9,9 @@ packages=(
   g++ make cmake pkg-config
   libeigen3-dev libboost-dev libboost-graph-dev libnlopt-dev libnlopt-cxx-dev
   libsimbody-dev nlohmann-json3-dev libcli11-dev doctest-dev libnanoflann-dev
+  # the teleoperation window's test (tests/tool/demo_teleop_xvfb.sh): a virtual X server, synthetic
+  # keys, window queries, and Mesa's software OpenGL for simbody-visualizer
+  xvfb xauth xdotool x11-utils libgl1-mesa-dri
 )
 if [[ "${1:-}" == "--bench" ]]; then packages+=(libbenchmark-dev); fi
 

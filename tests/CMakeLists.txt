@@ -36,6 +36,15 @@ if(WBGRASP_BUILD_EXAMPLES)
   if(TARGET test_tool)
     add_dependencies(test_tool wbgrasp)
   endif()
+  # The teleoperation window in its own virtual X server, keys typed by xdotool (label gui):
+  # skipped (exit 77) where xvfb-run or xdotool is not installed (scripts/install-deps.sh has them).
+  set(_gui_dir ${CMAKE_CURRENT_BINARY_DIR}/gui)
+  file(MAKE_DIRECTORY ${_gui_dir})
+  add_test(NAME "gui: demo teleop under xvfb"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tool/demo_teleop_xvfb.sh $<TARGET_FILE:wbgrasp>
+           WORKING_DIRECTORY ${_gui_dir})
+  set_tests_properties("gui: demo teleop under xvfb" PROPERTIES LABELS gui TIMEOUT 120 SKIP_RETURN_CODE 77
+                                                                 RESOURCE_LOCK xvfb)
 endif()
 
 # ---- compile-fail pairs: the ok file must build, the ko file must fail with a readable message.

@@ -14,7 +14,10 @@ void add_object_command(CLI::App& app, std::function<int()>& action);
 /// Registers `world` and its subcommands (world_command.cpp).
 void add_world_command(CLI::App& app, std::function<int()>& action);
 
-/// Registers `demo` and its subcommands: record, show (demo_command.cpp).
+/// Registers `demo` and its subcommands: record, show (demo_command.cpp), teleop.
 void add_demo_command(CLI::App& app, std::function<int()>& action);
+
+/// Registers `teleop` on the `demo` command (teleop_command.cpp).
+void add_teleop_command(CLI::App& demo, std::function<int()>& action);
 
 }  // namespace wbgrasp::tool

@@ -5,6 +5,7 @@
 //                       [--robot ROBOT.json] [--mesh-edge M] [--merge-window S] [--bump-window S]
 //                       [--loss-window S] [--json]
 //   wbgrasp demo show SEQUENCE.json [--json]
+//   wbgrasp demo teleop --object OBJECT.json --out STREAM.json ...   (teleop_command.cpp)
 //
 // record replays the stream through inverse kinematics and the arm servos (the robot is placed
 // once, at the start; the object moves only by physics), reduces the contact events to keyframes
@@ -210,7 +211,8 @@ int run_show(const ShowArgs& a) {
 }  // namespace
 
 void add_demo_command(CLI::App& app, std::function<int()>& action) {
-  CLI::App* demo = app.add_subcommand("demo", "Demonstrations: record a grasp sequence from a stream, show one");
+  CLI::App* demo = app.add_subcommand(
+      "demo", "Demonstrations: teleoperate to make a stream, record a grasp sequence from a stream, show one");
   demo->require_subcommand(1);
 
   auto rec = std::make_shared<RecordArgs>();
@@ -238,6 +240,8 @@ void add_demo_command(CLI::App& app, std::function<int()>& action) {
   s->add_option("sequence", show->sequence, "Grasp sequence file (.json)")->required()->type_name("SEQUENCE.json");
   s->add_flag("--json", show->json, "Print one JSON record");
   s->callback([show, &action] { action = [show] { return run_show(*show); }; });
+
+  add_teleop_command(*demo, action);
 }
 
 }  // namespace wbgrasp::tool

@@ -268,6 +268,12 @@ struct ContactEvent {
   PartId part;
 };
 
+class World;
+namespace detail {
+struct SceneHandles;  // backend/world_backend.hpp: the Simbody handles a viewer draws from
+SceneHandles scene_handles(const World& world);
+}  // namespace detail
+
 /// The simulated world, built once: robot, object, table, fixtures; CPodes integrator.
 /// A pImpl handle: copying is not allowed, moving is.
 class World {
@@ -351,6 +357,63 @@ class World {
   int object_mesh_faces() const;
   double object_mesh_max_edge() const;
   int object_support_spheres() const;  ///< support spheres of TableContact::support_points
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  friend detail::SceneHandles detail::scene_handles(const World& world);
+};
+
+// ---- the visualizer (backend/visualizer.cpp): Simbody's Visualizer on a World ---------------
+
+/// A marker drawn in world coordinates besides the world's bodies (a target, say).
+struct MarkerSpec {
+  enum class Kind { sphere, frame } kind = Kind::sphere;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_W = Eigen::Matrix3d::Identity();  ///< frame: its axes
+  double size = 0.01;                                 ///< m: sphere radius, frame axis length
+  Eigen::Vector3d rgb = Eigen::Vector3d(1, 0, 0);
+  double opacity = 1;
+};
+
+struct ViewerSettings {
+  std::string title;
+  Eigen::Vector3d camera_position = Eigen::Vector3d(0.6, -0.95, 1.2);
+  Eigen::Vector3d camera_target = Eigen::Vector3d(0, 0.15, -0.05);
+  double frame_rate = 30;     ///< frames per second of wall time at most (more are dropped)
+  double stall_timeout = 10;  ///< s: a frame the visualizer does not take within this ends it
+  /// Colour of a robot link's spheres by its body part id (LinkSpec::body_part); missing: grey.
+  std::vector<Eigen::Vector3d> part_colors;
+  Eigen::Vector3d object_color = Eigen::Vector3d(0.85, 0.55, 0.15);
+};
+
+/// One key hit: Simbody's InputListener code (ASCII, or 0x100 + GLUT's special-key code) and modifiers.
+struct KeyHit {
+  unsigned key = 0;
+  unsigned modifiers = 0;
+};
+
+/// Simbody's Visualizer (a simbody-visualizer process) showing a World, with an input silo.
+/// Throws std::runtime_error if the visualizer cannot be started. Ignores SIGPIPE process-wide (a
+/// dead visualizer would otherwise kill the process on the next frame) and ends the visualizer
+/// process when destroyed.
+class Viewer {
+ public:
+  Viewer(const World& world, const ViewerSettings& settings);
+  ~Viewer();
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  /// Sends the world's present state (and the markers, the text) as a frame, unless one was sent
+  /// less than 1/frame_rate s of wall time ago. False once the visualizer has died.
+  bool draw();
+  /// The oldest unread key hit, if any.
+  bool take_key(KeyHit& hit);
+  void set_markers(const std::vector<MarkerSpec>& markers);
+  void set_text(const std::vector<std::string>& lines);
+  void set_camera(const Eigen::Vector3d& position, const Eigen::Vector3d& target);
+  bool alive() const;
+  std::string failure() const;  ///< why the visualizer is gone (empty while alive)
 
  private:
   struct Impl;

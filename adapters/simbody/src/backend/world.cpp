@@ -362,6 +362,9 @@ struct World::Impl {
       record(object_body, surfaces);
     }
 
+    // No body frames or joint axes when a viewer draws the world (visualizer.cpp draws the
+    // contact surfaces); affects nothing else.
+    matter.setShowDefaultGeometry(false);
     State s = system.realizeTopology();
     owners.assign(tracker.getNumSurfaces(), SurfaceOwner{});
     for (const Added& a : added) owners[tracker.getContactSurfaceIndex(a.body, a.ordinal)] = a.owner;
@@ -578,6 +581,24 @@ struct World::Impl {
     return out;
   }
 };
+
+namespace detail {
+SceneHandles scene_handles(const World& world) {
+  const World::Impl& w = *world.impl_;
+  SceneHandles h;
+  h.system = &w.system;
+  h.integrator = w.integ.get();
+  h.robot = &w.robot;
+  h.object = &w.object;
+  h.settings = &w.settings;
+  for (const MobilizedBody& mb : w.links) h.links.push_back(mb.getMobilizedBodyIndex());
+  for (const MobilizedBody& mb : w.fixtures) h.fixtures.push_back(mb.getMobilizedBodyIndex());
+  h.has_object = w.has_object;
+  if (w.has_object) h.object_body = w.object_body.getMobilizedBodyIndex();
+  h.table_body = w.table_body.getMobilizedBodyIndex();
+  return h;
+}
+}  // namespace detail
 
 World::World(const RobotSpec& robot, const ObjectSpec& object, const WorldSettings& settings)
     : impl_(std::make_unique<Impl>(robot, object, settings)) {}

@@ -3,6 +3,8 @@
 
 #include <Simbody.h>
 
+#include <vector>
+
 #include "../bridge.hpp"
 
 namespace wbgrasp::simbody::bridge::detail {
@@ -25,6 +27,21 @@ inline Pose from_simtk(const SimTK::Transform& X) {
   r.p = from_simtk(X.p());
   return r;
 }
+
+/// What a viewer (visualizer.cpp) draws from: the world's Simbody handles and specs, owned by
+/// the World (valid while it lives; its Impl does not move when the World handle does).
+struct SceneHandles {
+  const SimTK::MultibodySystem* system = nullptr;
+  const SimTK::Integrator* integrator = nullptr;  ///< getState(): the world's present state
+  const RobotSpec* robot = nullptr;
+  const ObjectSpec* object = nullptr;
+  const WorldSettings* settings = nullptr;
+  std::vector<SimTK::MobilizedBodyIndex> links;     ///< by link index
+  std::vector<SimTK::MobilizedBodyIndex> fixtures;  ///< by fixture index
+  SimTK::MobilizedBodyIndex object_body;            ///< valid only if has_object
+  bool has_object = false;
+  SimTK::MobilizedBodyIndex table_body;  ///< the table top's body: world-aligned, its top at z = 0 when in place
+};
 
 /// Longest edge of any triangle of the mesh, m.
 double max_triangle_edge(const SimTK::ContactGeometry::TriangleMesh& mesh);

@@ -186,6 +186,7 @@ class World {
 
  private:
   std::unique_ptr<bridge::World> world_;
+  friend class Viewer;  // visualizer.hpp draws the raw system
 };
 
 }  // namespace wbgrasp::simbody
