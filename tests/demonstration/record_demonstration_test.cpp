@@ -209,3 +209,22 @@ TEST_CASE("record_demonstration: an object still on the table at the end is not 
   CHECK_FALSE(d.report.held);
   CHECK(d.report.why_not_held.find("no body part") != std::string::npos);
 }
+
+TEST_CASE("record_demonstration: a table contact reported only after the first step is part of the start") {
+  // a world that reports the resting contact from its first step on, as Simbody does when no
+  // contact point of the object lies exactly at its lowest point
+  const RobotModel& robot = test::humanoid();
+  ScriptedWorld late({{BodyPart::table, 0.01, 1.5}, {BodyPart::right_hand, 1.0, 100}}, 1.5);
+  const Recording r = record_demonstration(robot, late, jar(), grasp_stream(3.0));
+  REQUIRE(r.sequence.keyframes.size() == 3);
+  CHECK(r.sequence.keyframes[0].time == doctest::Approx(0.01));
+  CHECK(r.sequence.keyframes[0].on_table());
+  CHECK(r.report.candidates.size() == 2);  // no table gain
+  // later than the window it is an event like any other
+  RecordOptions o;
+  o.start_window = 0.005;
+  ScriptedWorld late2({{BodyPart::table, 0.01, 1.5}, {BodyPart::right_hand, 1.0, 100}}, 1.5);
+  const Recording r2 = record_demonstration(robot, late2, jar(), grasp_stream(3.0), o);
+  CHECK(r2.report.candidates.size() == 3);
+  CHECK(r2.sequence.keyframes[0].time == 0);
+}

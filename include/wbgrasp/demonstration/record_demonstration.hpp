@@ -9,7 +9,9 @@
 // start (reset); after that only the servos move it, and the object moves only by physics.
 //
 // At every tick it samples the world: configuration, object pose, contacts, and the parts the
-// object touches. Keyframe candidates (4.2) are the start, the end and every change in the set of
+// object touches. The start state is the first tick (or, if the world reports the object's
+// resting table contact only after its first step, the first tick within start_window that has
+// it). Keyframe candidates (4.2) are the start, the end and every change in the set of
 // touching parts between two ticks (a gain is stamped at the first tick it is seen, a loss at the
 // first tick it is gone; the state recorded for a loss is the last tick that still had the
 // contact, so the keyframe carries the contact it is about). The candidates are reduced
@@ -57,6 +59,11 @@ struct RecordOptions {
   double hand_window = 0.25;    ///< s over which a grasping hand's knuckle contact is averaged (4.3)
   ReductionOptions reduction;   ///< 4.2.1
   double held_speed = 0.05;     ///< m/s: at the end, slower than this counts as held
+  /// s: when the object does not touch the table at reset but does within this, the start state
+  /// is that first tick (a world may report a resting contact only after its first step: Simbody
+  /// does when no contact point lies exactly at the object's lowest point, a lying cylinder's rim
+  /// polygon or a tilted box's corners), so that no spurious table gain becomes a keyframe.
+  double start_window = 0.05;
   // inverse kinematics of the targets (3.3.1): weights of the squared errors
   double palm_weight = 1.0;
   double elbow_weight = 0.05;  ///< the elbow tracker guides the arm; the palm decides the grasp
@@ -246,10 +253,19 @@ template <World W>
   }
   report.ticks = static_cast<int>(samples.size()) - 1;
 
+  // ---- the start state (4.2): the object at rest on the table
+  std::size_t first = 0;
+  if (!samples[0].touching.test(index_of(BodyPart::table)))
+    for (std::size_t i = 1; i < samples.size() && samples[i].time <= options.start_window + 1e-12; ++i)
+      if (samples[i].touching.test(index_of(BodyPart::table))) {
+        first = i;
+        break;
+      }
+
   // ---- keyframe candidates (4.2): changes of the touching set between ticks
   std::vector<PartChange> events;
   std::vector<std::size_t> event_sample;  // the sample each event's keyframe would record
-  for (std::size_t i = 1; i < samples.size(); ++i) {
+  for (std::size_t i = first + 1; i < samples.size(); ++i) {
     const detail::PartSet gained = samples[i].touching & ~samples[i - 1].touching;
     const detail::PartSet lost = samples[i - 1].touching & ~samples[i].touching;
     for (BodyPart p : all_body_parts) {
@@ -310,7 +326,7 @@ template <World W>
   seq.template_id = stream.template_id;
   seq.robot = robot.name();
   seq.object = object.model;
-  seq.keyframes.push_back(keyframe_at(0, KeyframeKind::start));
+  seq.keyframes.push_back(keyframe_at(first, KeyframeKind::start));
   for (const EventGroup& g : groups) {
     Keyframe k = keyframe_at(event_sample[g.events.back()], KeyframeKind::contact);
     for (std::size_t e : g.events) k.events.push_back(events[e]);
@@ -325,7 +341,7 @@ template <World W>
     const double span = last.time - prev.time;
     report.end_speed = span > 0 ? (last.X_WO.p - prev.X_WO.p).norm() / span : 0;
   }
-  report.end_lift = last.X_WO.p.z() - samples.front().X_WO.p.z();
+  report.end_lift = last.X_WO.p.z() - samples[first].X_WO.p.z();
   bool robot_touch = false;
   for (BodyPart p : all_body_parts)
     if (role_of(p) == BodyPartRole::recorded && last.touching.test(index_of(p))) robot_touch = true;
