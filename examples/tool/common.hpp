@@ -2,9 +2,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -12,6 +12,7 @@
 #include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/io/json_text.hpp"
 #include "wbgrasp/io/result.hpp"
+#include "wbgrasp/robot/placement_check.hpp"
 
 namespace wbgrasp::tool {
 
@@ -58,6 +59,25 @@ inline std::string data_file(const std::filesystem::path& rel) {
 
 /// The shipped robot (used when --robot is not given).
 inline std::string default_robot_path() { return data_file(std::filesystem::path("robot") / "humanoid.json"); }
+
+/// True if the object can stand where its file puts it with the robot at q; else reports why
+/// ("<file>: <field>: cannot be placed: <reason>") and returns false (the caller exits 2).
+inline bool placeable_or_report(const RobotModel& robot, const Eigen::VectorXd& q, const PlacedObject& placed,
+                                const std::string& object_file) {
+  const auto problem = placement_problem(robot, q, placed);
+  if (!problem) return true;
+  report(object_file + ": " + problem->field + ": cannot be placed: " + problem->reason);
+  return false;
+}
+
+/// True if the directory an output file goes to exists; else reports it and returns false.
+inline bool output_directory_or_report(const std::string& out) {
+  const std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return true;
+  report(out + ": cannot write: the directory " + dir.string() + " does not exist");
+  return false;
+}
 
 inline io::Json json_vec(const Vec3<double>& v) { return io::Json::array({v.x(), v.y(), v.z()}); }
 

@@ -130,24 +130,17 @@ int run_record(const RecordArgs& a) {
     report("--mesh-edge: must be from 0.0005 to 0.02 m, got " + num(a.mesh_edge));
     return exit_bad_input;
   }
-  for (auto [name, v] : {std::pair{"--merge-window", a.reduction.merge_window},
-                         std::pair{"--bump-window", a.reduction.bump_window},
-                         std::pair{"--loss-window", a.reduction.loss_window}})
+  for (auto [name, v] :
+       {std::pair{"--merge-window", a.reduction.merge_window}, std::pair{"--bump-window", a.reduction.bump_window},
+        std::pair{"--loss-window", a.reduction.loss_window}})
     if (!(v >= 0 && v <= 60)) {
       report(std::string(name) + ": must be from 0 to 60 s, got " + num(v));
       return exit_bad_input;
     }
   const PlacedObject placed = place_on_table(std::move(*model));
-  if (const auto problem = placement_problem(robot.value(), robot->neutral_configuration(), placed)) {
-    report(a.object + ": " + problem->field + ": cannot be placed: " + problem->reason);
-    return exit_bad_input;
-  }
+  if (!placeable_or_report(robot.value(), robot->neutral_configuration(), placed, a.object)) return exit_bad_input;
   // the output's directory must exist before minutes of simulation are spent
-  const std::filesystem::path out_dir = std::filesystem::absolute(a.out).parent_path();
-  if (std::error_code ec; !std::filesystem::is_directory(out_dir, ec)) {
-    report(a.out + ": cannot write: the directory " + out_dir.string() + " does not exist");
-    return exit_bad_input;
-  }
+  if (!output_directory_or_report(a.out)) return exit_bad_input;
 
   simbody::WorldOptions wo;
   wo.max_mesh_edge = a.mesh_edge;
@@ -203,8 +196,10 @@ int run_record(const RecordArgs& a) {
 int run_show(const ShowArgs& a) {
   const std::optional<GraspSequence> s = read_or_report(io::read_sequence(a.sequence));
   if (!s) return exit_bad_input;
-  if (a.json) std::cout << sequence_json(*s).dump(2) << "\n";
-  else print_sequence(*s);
+  if (a.json)
+    std::cout << sequence_json(*s).dump(2) << "\n";
+  else
+    print_sequence(*s);
   return finish_output();
 }
 
@@ -236,7 +231,8 @@ void add_demo_command(CLI::App& app, std::function<int()>& action) {
   r->callback([rec, &action] { action = [rec] { return run_record(*rec); }; });
 
   auto show = std::make_shared<ShowArgs>();
-  CLI::App* s = demo->add_subcommand("show", "Show a grasp sequence: its keyframes, their times and what touches the object");
+  CLI::App* s =
+      demo->add_subcommand("show", "Show a grasp sequence: its keyframes, their times and what touches the object");
   s->add_option("sequence", show->sequence, "Grasp sequence file (.json)")->required()->type_name("SEQUENCE.json");
   s->add_flag("--json", show->json, "Print one JSON record");
   s->callback([show, &action] { action = [show] { return run_show(*show); }; });

@@ -249,16 +249,11 @@ class Session {
     const RecordOptions o;
     for (Side s : both_sides) {
       ArmState& a = arms_[index_of(s)];
-      ArmIkRequest req;
-      req.side = s;
-      req.palm_position = a.palm;
-      req.palm_orientation = a.orientation;
-      req.elbow_position = a.elbow;
-      req.palm_weight = o.palm_weight;
-      req.elbow_weight = o.elbow_weight;
-      req.orientation_weight = o.orientation_weight;
-      req.starts = 1;
-      const ArmIkResult r = solve_arm_ik(robot_, data_, q_cmd, req);
+      ArmTargets targets;
+      targets.palm = a.palm;
+      targets.palm_orientation = a.orientation;
+      targets.elbow = a.elbow;
+      const ArmIkResult r = solve_arm_ik(robot_, data_, q_cmd, tracking_ik_request(s, targets, o));
       robot_.set_arm(s, r.angles, q_cmd);
       a.palm_error = r.palm_error;
     }
@@ -407,16 +402,9 @@ int run_teleop(const TeleopArgs& a) {
   const std::string object_name = model->name;
   const PlacedObject placed = place_on_table(std::move(*model));
   const Eigen::VectorXd q0 = robot->neutral_configuration();
-  if (const auto problem = placement_problem(robot.value(), q0, placed)) {
-    report(a.object + ": " + problem->field + ": cannot be placed: " + problem->reason);
-    return exit_bad_input;
-  }
+  if (!placeable_or_report(robot.value(), q0, placed, a.object)) return exit_bad_input;
   // the output's directory must exist before a person spends minutes demonstrating
-  const std::filesystem::path out_dir = std::filesystem::absolute(a.out).parent_path();
-  if (std::error_code ec; !std::filesystem::is_directory(out_dir, ec)) {
-    report(a.out + ": cannot write: the directory " + out_dir.string() + " does not exist");
-    return exit_bad_input;
-  }
+  if (!output_directory_or_report(a.out)) return exit_bad_input;
 
   simbody::RobotWorld world(robot.value(), placed);
   Session session(robot.value(), q0);

@@ -53,10 +53,7 @@ int run_settle(const SettleOptions& opt) {
   if (!robot) return exit_bad_input;
   const PlacedObject placed = place_on_table(std::move(*model));
   const Eigen::VectorXd q_rest = robot.value().neutral_configuration();
-  if (const auto problem = placement_problem(robot.value(), q_rest, placed)) {
-    report(opt.object + ": " + problem->field + ": cannot be placed: " + problem->reason);
-    return exit_bad_input;
-  }
+  if (!placeable_or_report(robot.value(), q_rest, placed, opt.object)) return exit_bad_input;
 
   const auto wall_start = std::chrono::steady_clock::now();
   simbody::WorldOptions options;

@@ -38,10 +38,14 @@ enum class KeyframeKind : std::uint8_t {
 
 [[nodiscard]] constexpr std::string_view name_of(KeyframeKind k) {
   switch (k) {
-    case KeyframeKind::start: return "start";
-    case KeyframeKind::contact: return "contact";
-    case KeyframeKind::end: return "end";
-    case KeyframeKind::table_depart: return "table_depart";
+    case KeyframeKind::start:
+      return "start";
+    case KeyframeKind::contact:
+      return "contact";
+    case KeyframeKind::end:
+      return "end";
+    case KeyframeKind::table_depart:
+      return "table_depart";
   }
   return "contact";
 }
@@ -56,9 +60,9 @@ enum class KeyframeKind : std::uint8_t {
 /// need not touch the hand).
 struct KeyframeContact {
   BodyPart part = BodyPart::table;
-  Vec3<double> p_O = Vec3<double>::Zero();  ///< point on the object, object frame, m
-  Vec3<double> p_P = Vec3<double>::Zero();  ///< point on the part, the part's frame (table: world), m
-  Vec3<double> n_O = Vec3<double>::UnitZ(); ///< unit normal out of the object at p_O, object frame
+  Vec3<double> p_O = Vec3<double>::Zero();       ///< point on the object, object frame, m
+  Vec3<double> p_P = Vec3<double>::Zero();       ///< point on the part, the part's frame (table: world), m
+  Vec3<double> n_O = Vec3<double>::UnitZ();      ///< unit normal out of the object at p_O, object frame
   Mat3<double> R_PO = Mat3<double>::Identity();  ///< orientation of the object frame in the part's frame
   double distance = 0;  ///< m: the signed distance from p_O to p_P along the normal (< 0: overlap)
   double force = 0;     ///< N, the contact force the world reported (0 for a knuckle contact)
@@ -104,10 +108,10 @@ struct Keyframe {
 /// A demonstration's gist: its keyframes, with the object and the robot they were recorded on.
 struct GraspSequence {
   std::string name;
-  std::optional<int> template_id;  ///< the template grasp (5.3) it demonstrates, if any
-  std::string robot;               ///< the robot model's name
-  ObjectModel object;              ///< the object, as placed at the start
-  std::vector<Keyframe> keyframes; ///< start first, end last
+  std::optional<int> template_id;   ///< the template grasp (5.3) it demonstrates, if any
+  std::string robot;                ///< the robot model's name
+  ObjectModel object;               ///< the object, as placed at the start
+  std::vector<Keyframe> keyframes;  ///< start first, end last
 };
 
 }  // namespace wbgrasp

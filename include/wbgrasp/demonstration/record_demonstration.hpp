@@ -72,13 +72,13 @@ struct RecordOptions {
 
 /// What the recording found besides the sequence.
 struct RecordReport {
-  std::vector<PartChange> candidates;  ///< every gain and loss before reduction, in time order
-  std::vector<std::array<PartChange, 2>> bumps;            ///< pairs dropped as bumps
-  std::vector<std::array<PartChange, 2>> momentary_losses; ///< pairs dropped as momentary losses
-  bool held = false;       ///< the object is held off the table at the end
-  std::string why_not_held;  ///< when not held: what the end state showed
-  double end_speed = 0;      ///< m/s, the object's speed at the end
-  double end_lift = 0;       ///< m, the object's height gain from the start
+  std::vector<PartChange> candidates;                       ///< every gain and loss before reduction, in time order
+  std::vector<std::array<PartChange, 2>> bumps;             ///< pairs dropped as bumps
+  std::vector<std::array<PartChange, 2>> momentary_losses;  ///< pairs dropped as momentary losses
+  bool held = false;                                        ///< the object is held off the table at the end
+  std::string why_not_held;                                 ///< when not held: what the end state showed
+  double end_speed = 0;                                     ///< m/s, the object's speed at the end
+  double end_lift = 0;                                      ///< m, the object's height gain from the start
   double worst_palm_error = 0;   ///< m, the largest inverse-kinematics palm error of any tick
   double worst_elbow_error = 0;  ///< m, the same for the elbow target
   int ticks = 0;
@@ -89,6 +89,23 @@ struct Recording {
   GraspSequence sequence;
   RecordReport report;
 };
+
+/// The inverse-kinematics query that tracks one side's targets during a replay (and a live
+/// teleoperation): the targets given, the options' weights, `starts` starts (1: from the previous
+/// solution only, so the arm moves continuously).
+[[nodiscard]] inline ArmIkRequest tracking_ik_request(Side side, const ArmTargets& targets,
+                                                      const RecordOptions& options, int starts = 1) {
+  ArmIkRequest req;
+  req.side = side;
+  req.palm_position = targets.palm;
+  req.palm_orientation = targets.palm_orientation;
+  req.elbow_position = targets.elbow;
+  req.palm_weight = options.palm_weight;
+  req.elbow_weight = options.elbow_weight;
+  req.orientation_weight = options.orientation_weight;
+  req.starts = starts;
+  return req;
+}
 
 namespace detail {
 
@@ -177,16 +194,7 @@ template <World W>
   // ---- start: the arms at the first targets (a full search), the hands open in their preshapes
   Eigen::VectorXd q_cmd = robot.neutral_configuration();
   auto solve = [&](Side side, const ArmTargets& tg, int starts) {
-    ArmIkRequest req;
-    req.side = side;
-    req.palm_position = tg.palm;
-    req.palm_orientation = tg.palm_orientation;
-    req.elbow_position = tg.elbow;
-    req.palm_weight = options.palm_weight;
-    req.elbow_weight = options.elbow_weight;
-    req.orientation_weight = options.orientation_weight;
-    req.starts = starts;
-    const ArmIkResult r = solve_arm_ik(robot, data, q_cmd, req);
+    const ArmIkResult r = solve_arm_ik(robot, data, q_cmd, tracking_ik_request(side, tg, options, starts));
     robot.set_arm(side, r.angles, q_cmd);
     report.worst_palm_error = std::max(report.worst_palm_error, r.palm_error);
     report.worst_elbow_error = std::max(report.worst_elbow_error, r.elbow_error);

@@ -88,8 +88,8 @@ void call_group(V& v, const EventGroup& g) {
 /// The events surviving rules 1 and 2 (indices into `events`, in order). `events` must be sorted
 /// by time (ties keep their order).
 template <ContactEventLike E, class Visitor = NullReductionVisitor>
-[[nodiscard]] std::vector<std::size_t> drop_accidental_events(std::span<const E> events, const ReductionOptions& options,
-                                                              Visitor&& visitor = {}) {
+[[nodiscard]] std::vector<std::size_t> drop_accidental_events(std::span<const E> events,
+                                                              const ReductionOptions& options, Visitor&& visitor = {}) {
   std::vector<std::size_t> alive(events.size());
   for (std::size_t i = 0; i < alive.size(); ++i) alive[i] = i;
   std::size_t k = 0;  // compare alive[k] with alive[k + 1]
@@ -101,8 +101,10 @@ template <ContactEventLike E, class Visitor = NullReductionVisitor>
     const bool bump = same && a.gained && !b.gained && dt < options.bump_window;
     const bool loss = same && !a.gained && b.gained && dt < options.loss_window;
     if (bump || loss) {
-      if (bump) detail::call_bump(visitor, alive[k], alive[k + 1]);
-      else detail::call_momentary_loss(visitor, alive[k], alive[k + 1]);
+      if (bump)
+        detail::call_bump(visitor, alive[k], alive[k + 1]);
+      else
+        detail::call_momentary_loss(visitor, alive[k], alive[k + 1]);
       alive.erase(alive.begin() + static_cast<std::ptrdiff_t>(k), alive.begin() + static_cast<std::ptrdiff_t>(k + 2));
       if (k > 0) --k;  // the left neighbour now meets a new right neighbour
       continue;
@@ -137,8 +139,7 @@ template <class Range, class Visitor = NullReductionVisitor>
 requires ContactEventLike<typename Range::value_type>
 [[nodiscard]] std::vector<EventGroup> reduce_keyframes(const Range& events, const ReductionOptions& options = {},
                                                        Visitor&& visitor = {}) {
-  return reduce_keyframes(std::span<const typename Range::value_type>(events), options,
-                          std::forward<Visitor>(visitor));
+  return reduce_keyframes(std::span<const typename Range::value_type>(events), options, std::forward<Visitor>(visitor));
 }
 
 }  // namespace wbgrasp
