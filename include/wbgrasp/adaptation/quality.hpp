@@ -1,0 +1,275 @@
+// wbgrasp: the ten penalties of a candidate alignment, its quality, and learning the coefficients
+// from labelled candidates (thesis 6.4, 6.6).
+//
+// Quality is 2 (1 - logsig(w . p)) with logsig(x) = 1 / (1 + e^-x): the penalties p and the
+// coefficients w are >= 0, so quality lies in (0, 1], 1 only for a perfect match (6.4). Large
+// weighted sums squash to near 0; differences among small ones are exaggerated, which is what the
+// rank-order objective of 6.6 wants.
+//
+// Learning (6.6): every candidate of every labelled object carries a label, 0 unacceptable,
+// 1 acceptable, 2 optimal. The objective sums, over the candidates of each object, a penalty for
+// every out-of-order pair (a lower label with a higher quality than a higher label) in proportion
+// to the quality difference, with a heavier constant when an unacceptable candidate outranks an
+// optimal one; plus a penalty when an object's best quality is below a floor (0.1), which keeps the
+// coefficients from all going to zero. Simulated annealing minimises it over w >= 0.
+// The objective is evaluated in O(n log n) per object (sorted by quality, with running sums per
+// label), not over all O(n^2) pairs.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "wbgrasp/concepts/geometry.hpp"
+
+namespace wbgrasp {
+
+/// The ten penalty parameters of 6.4, in the thesis's order.
+enum class Penalty : std::uint8_t {
+  unscaled_template,     ///< 1) mismatched volume ratio, unscaled template
+  unscaled_object,       ///< 2) mismatched volume ratio, unscaled new object
+  scaled_template,       ///< 3) mismatched volume ratio, scaled template
+  scaled_object,         ///< 4) mismatched volume ratio, scaled new object
+  part_scaled_template,  ///< 5) mismatched volume ratio, part-scaled template
+  part_scaled_object,    ///< 6) mismatched volume ratio, part-scaled new object
+  contact_distance,      ///< 7) sum of distances between original and mapped contacts, lined-up frames, m
+  awkwardness,           ///< 8) awkwardness of the initial grasp arm position, m
+  collision,             ///< 9) collisions in the initial grasp arm position, m (weighted depths)
+  left_out_contacts,     ///< 10) number of contacts on primitives in no functional group
+};
+inline constexpr std::size_t penalty_count = 10;
+
+[[nodiscard]] constexpr std::string_view name_of(Penalty p) {
+  constexpr std::array<std::string_view, penalty_count> names{
+      "unscaled_template",  "unscaled_object",  "scaled_template", "scaled_object", "part_scaled_template",
+      "part_scaled_object", "contact_distance", "awkwardness",     "collision",     "left_out_contacts"};
+  return names[static_cast<std::size_t>(p)];
+}
+[[nodiscard]] constexpr std::optional<Penalty> penalty_from_name(std::string_view n) {
+  for (std::size_t i = 0; i < penalty_count; ++i)
+    if (name_of(static_cast<Penalty>(i)) == n) return static_cast<Penalty>(i);
+  return std::nullopt;
+}
+
+/// The ten penalties of one candidate, each >= 0.
+template <Scalar S>
+struct PenaltiesTpl {
+  std::array<S, penalty_count> values{};
+  [[nodiscard]] S& operator[](Penalty p) { return values[static_cast<std::size_t>(p)]; }
+  [[nodiscard]] S operator[](Penalty p) const { return values[static_cast<std::size_t>(p)]; }
+};
+using Penalties = PenaltiesTpl<double>;
+
+/// The coefficients w of the weighted penalty sum, each >= 0.
+template <Scalar S>
+struct QualityCoefficientsTpl {
+  std::array<S, penalty_count> w{};
+  [[nodiscard]] S& operator[](Penalty p) { return w[static_cast<std::size_t>(p)]; }
+  [[nodiscard]] S operator[](Penalty p) const { return w[static_cast<std::size_t>(p)]; }
+};
+using QualityCoefficients = QualityCoefficientsTpl<double>;
+
+/// w . p
+template <Scalar S>
+[[nodiscard]] S weighted_penalty(const PenaltiesTpl<S>& p, const QualityCoefficientsTpl<S>& c) {
+  S s{};
+  for (std::size_t i = 0; i < penalty_count; ++i) s += c.w[i] * p.values[i];
+  return s;
+}
+
+/// 2 (1 - logsig(x)) for x >= 0: 1 at 0, toward 0 as x grows. Written as 2 e^-x / (1 + e^-x),
+/// which keeps its precision for large x.
+template <Scalar S>
+[[nodiscard]] S quality_of_sum(S x) {
+  const S e = std::exp(-std::max(x, S(0)));
+  return S(2) * e / (S(1) + e);
+}
+
+/// The quality of a candidate (6.4).
+template <Scalar S>
+[[nodiscard]] S quality(const PenaltiesTpl<S>& p, const QualityCoefficientsTpl<S>& c) {
+  return quality_of_sum(weighted_penalty(p, c));
+}
+
+// ---- learning (6.6) ----------------------------------------------------------------------------
+
+/// The hand labels of 6.6.
+enum class CandidateLabel : std::uint8_t { unacceptable = 0, acceptable = 1, optimal = 2 };
+
+/// The candidates of one labelled object: their penalties and labels, index for index.
+template <Scalar S>
+struct LabelledObjectTpl {
+  std::vector<PenaltiesTpl<S>> penalties;
+  std::vector<CandidateLabel> labels;
+};
+using LabelledObject = LabelledObjectTpl<double>;
+
+/// The constants of the rank-order objective (6.6; the thesis gives no values).
+template <Scalar S>
+struct RankObjectiveTpl {
+  S unacceptable_over_optimal = S(10);  ///< per unit of quality difference
+  S unacceptable_over_acceptable = S(1);
+  S acceptable_over_optimal = S(1);
+  S best_quality_floor = S(0.1);  ///< an object's best quality below this is penalised
+  S below_floor = S(10);          ///< per unit below the floor
+};
+using RankObjective = RankObjectiveTpl<double>;
+
+/// The rank-order objective of one object's qualities q (index for index with labels).
+/// Complexity O(n log n).
+template <Scalar S>
+[[nodiscard]] S rank_penalty(std::span<const S> q, std::span<const CandidateLabel> labels,
+                             const RankObjectiveTpl<S>& k = {}) {
+  const std::size_t n = q.size();
+  if (n == 0) return S(0);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return q[a] > q[b]; });
+  // K[lower][higher]: the constant for a lower label ranked above a higher one
+  const S K[3][3] = {{S(0), k.unacceptable_over_acceptable, k.unacceptable_over_optimal},
+                     {S(0), S(0), k.acceptable_over_optimal},
+                     {S(0), S(0), S(0)}};
+  std::array<S, 3> sum{};  // qualities of the candidates seen so far (higher quality), per label
+  std::array<std::size_t, 3> cnt{};
+  S total{};
+  // Ties in quality are not out of order: process groups of equal quality together.
+  for (std::size_t a = 0; a < n;) {
+    std::size_t b = a;
+    while (b < n && q[order[b]] == q[order[a]]) ++b;
+    for (std::size_t t = a; t < b; ++t) {
+      const std::size_t j = order[t];
+      const auto lj = static_cast<std::size_t>(labels[j]);
+      for (std::size_t li = 0; li < lj; ++li) total += K[li][lj] * (sum[li] - S(cnt[li]) * q[j]);
+    }
+    for (std::size_t t = a; t < b; ++t) {
+      const auto l = static_cast<std::size_t>(labels[order[t]]);
+      sum[l] += q[order[t]];
+      ++cnt[l];
+    }
+    a = b;
+  }
+  const S best = q[order.front()];
+  if (best < k.best_quality_floor) total += k.below_floor * (k.best_quality_floor - best);
+  return total;
+}
+
+/// The objective summed over every labelled object, for coefficients c.
+template <Scalar S>
+[[nodiscard]] S rank_objective(std::span<const LabelledObjectTpl<S>> objects, const QualityCoefficientsTpl<S>& c,
+                               const RankObjectiveTpl<S>& k = {}) {
+  S total{};
+  std::vector<S> q;
+  for (const auto& o : objects) {
+    q.resize(o.penalties.size());
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] = quality(o.penalties[i], c);
+    total += rank_penalty<S>(q, o.labels, k);
+  }
+  return total;
+}
+
+/// How many objects have a best-quality candidate labelled at least `at_least` (ties in the best
+/// quality count against: every tied best must qualify).
+template <Scalar S>
+[[nodiscard]] std::size_t objects_with_best_at_least(std::span<const LabelledObjectTpl<S>> objects,
+                                                     const QualityCoefficientsTpl<S>& c, CandidateLabel at_least) {
+  std::size_t n = 0;
+  for (const auto& o : objects) {
+    if (o.penalties.empty()) continue;
+    S best = -S(1);
+    for (const auto& p : o.penalties) best = std::max(best, quality(p, c));
+    bool ok = true;
+    for (std::size_t i = 0; i < o.penalties.size(); ++i)
+      if (quality(o.penalties[i], c) == best && o.labels[i] < at_least) ok = false;
+    n += ok;
+  }
+  return n;
+}
+
+/// Settings of the annealing (6.6). Moves perturb one coefficient at a time multiplicatively
+/// (log-normal steps, so coefficients of very different scales move in proportion), with a small
+/// chance of setting it to zero (the thesis found one penalty useless).
+template <Scalar S>
+struct AnnealingOptionsTpl {
+  int iterations = 20000;
+  S initial_temperature = S(1);  ///< relative to the starting objective (scaled by it)
+  S final_temperature = S(1e-4);
+  S step = S(0.5);  ///< standard deviation of a log step
+  S zero_probability = S(0.02);
+  S revive_value = S(0.1);  ///< a zero coefficient a move revives starts here
+  std::uint64_t seed = 1;
+  RankObjectiveTpl<S> objective{};
+};
+using AnnealingOptions = AnnealingOptionsTpl<double>;
+
+/// What annealing found: the best coefficients seen, their objective, and the run's counts.
+template <Scalar S>
+struct AnnealingResultTpl {
+  QualityCoefficientsTpl<S> coefficients;
+  S objective{};
+  S initial_objective{};
+  int accepted = 0;
+  int iterations = 0;
+};
+using AnnealingResult = AnnealingResultTpl<double>;
+
+namespace detail {
+struct AnnealRandom {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
+  double normal() {  // Box-Muller, one of the pair
+    const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+  }
+};
+}  // namespace detail
+
+/// Simulated annealing of the coefficients on the rank-order objective, from `start`.
+/// Deterministic for a seed. Complexity O(iterations x candidates x log candidates).
+template <Scalar S>
+[[nodiscard]] AnnealingResultTpl<S> learn_coefficients(std::span<const LabelledObjectTpl<S>> objects,
+                                                       const QualityCoefficientsTpl<S>& start,
+                                                       const AnnealingOptionsTpl<S>& opt = {}) {
+  detail::AnnealRandom rng{opt.seed};
+  AnnealingResultTpl<S> r;
+  QualityCoefficientsTpl<S> cur = start;
+  S f_cur = rank_objective(objects, cur, opt.objective);
+  r.initial_objective = f_cur;
+  r.coefficients = cur;
+  r.objective = f_cur;
+  const S scale = std::max(f_cur, S(1e-6));
+  for (int it = 0; it < opt.iterations; ++it) {
+    const double frac = opt.iterations > 1 ? double(it) / double(opt.iterations - 1) : 1.0;
+    const S T = scale * opt.initial_temperature * std::pow(opt.final_temperature / opt.initial_temperature, S(frac));
+    QualityCoefficientsTpl<S> next = cur;
+    const std::size_t i = rng.next() % penalty_count;
+    if (rng.uniform() < opt.zero_probability)
+      next.w[i] = S(0);
+    else if (next.w[i] <= S(0))
+      next.w[i] = opt.revive_value;
+    else
+      next.w[i] *= std::exp(opt.step * S(rng.normal()));
+    const S f = rank_objective(objects, next, opt.objective);
+    if (f <= f_cur || rng.uniform() < std::exp(-(f - f_cur) / std::max(T, S(1e-300)))) {
+      cur = next;
+      f_cur = f;
+      ++r.accepted;
+      if (f < r.objective) r.objective = f, r.coefficients = cur;
+    }
+    ++r.iterations;
+  }
+  return r;
+}
+
+}  // namespace wbgrasp
