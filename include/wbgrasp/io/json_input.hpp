@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -280,5 +281,29 @@ class JsonField {
   std::string_view source_;
   std::string path_;
 };
+
+/// Parses the text of a document with `reader`, a function of the root JsonField that checks and
+/// converts it by JsonField's throwing checks; `source` names the document in messages. Every
+/// format's parse_* is this with its own reader.
+template <class Reader>
+[[nodiscard]] auto parse_document(std::string_view text, std::string_view source, Reader&& reader)
+    -> Result<std::invoke_result_t<Reader&, const JsonField&>> {
+  Result<Json> doc = parse_json(text, source);
+  if (!doc) return doc.error();
+  try {
+    return reader(JsonField(doc.value(), source));
+  } catch (const detail::InputFailure& f) {
+    return Error{f.message};
+  }
+}
+
+/// Reads a file and parses it with `reader` (parse_document); messages name the file.
+template <class Reader>
+[[nodiscard]] auto read_document(const std::filesystem::path& file, Reader&& reader)
+    -> Result<std::invoke_result_t<Reader&, const JsonField&>> {
+  Result<std::string> text = read_text_file(file);
+  if (!text) return text.error();
+  return parse_document(text.value(), file.string(), reader);
+}
 
 }  // namespace wbgrasp::io
