@@ -27,6 +27,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.70 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(nanoflann 1.4 REQUIRED)  # selection/nearest_features.hpp: the k-d tree (header-only)
 
 # ---- wbgrasp::core: header-only ---------------------------------------------------------------
 add_library(wbgrasp_core INTERFACE)
@@ -35,7 +36,8 @@ set_target_properties(wbgrasp_core PROPERTIES EXPORT_NAME core)
 target_compile_features(wbgrasp_core INTERFACE cxx_std_20)
 target_include_directories(wbgrasp_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(wbgrasp_core INTERFACE Eigen3::Eigen Boost::headers NLopt::nlopt nlohmann_json::nlohmann_json)
+target_link_libraries(wbgrasp_core INTERFACE Eigen3::Eigen Boost::headers NLopt::nlopt nlohmann_json::nlohmann_json
+                                            nanoflann::nanoflann)
 
 # ---- wbgrasp::simbody: the simulator adapter ---------------------------------------------------
 if(WBGRASP_BUILD_SIMBODY)

@@ -20,4 +20,10 @@ void add_demo_command(CLI::App& app, std::function<int()>& action);
 /// Registers `teleop` on the `demo` command (teleop_command.cpp).
 void add_teleop_command(CLI::App& demo, std::function<int()>& action);
 
+/// Registers `select`: rank the template grasps for an object (select_command.cpp).
+void add_select_command(CLI::App& app, std::function<int()>& action);
+
+/// Registers `adapt` and `learn`: adapt a template to an object, learn the coefficients (adapt_command.cpp).
+void add_adapt_command(CLI::App& app, std::function<int()>& action);
+
 }  // namespace wbgrasp::tool

@@ -42,6 +42,8 @@ int run(int argc, char** argv) {
   add_object_command(app, action);
   add_world_command(app, action);
   add_demo_command(app, action);
+  add_select_command(app, action);
+  add_adapt_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

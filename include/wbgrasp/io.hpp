@@ -1,8 +1,11 @@
-// wbgrasp: the io module: JSON file formats (objects, robots, demonstration streams and grasp
-// sequences now; databases and results as the stages land), errors as values, atomic writes.
+// wbgrasp: the io module: JSON file formats (objects, robots, demonstration streams, grasp
+// sequences, template databases, quality coefficients and labels; results as the stages land),
+// errors as values, atomic writes.
 #pragma once
 
+#include "wbgrasp/io/adaptation_json.hpp"
 #include "wbgrasp/io/atomic_write.hpp"
+#include "wbgrasp/io/database_json.hpp"
 #include "wbgrasp/io/json_input.hpp"
 #include "wbgrasp/io/json_text.hpp"
 #include "wbgrasp/io/object_json.hpp"

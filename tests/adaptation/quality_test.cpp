@@ -20,7 +20,7 @@ double brute_rank_penalty(const std::vector<double>& q, const std::vector<Candid
   double t = 0;
   for (std::size_t i = 0; i < q.size(); ++i)
     for (std::size_t j = 0; j < q.size(); ++j)
-      if (l[i] < l[j] && q[i] > q[j]) t += K(int(l[i]), int(l[j])) * (q[i] - q[j]);
+      if (l[i] < l[j] && q[i] > q[j] - k.margin) t += K(int(l[i]), int(l[j])) * (q[i] - q[j] + k.margin);
   const double best = *std::max_element(q.begin(), q.end());
   if (best < k.best_quality_floor) t += k.below_floor * (k.best_quality_floor - best);
   return t;

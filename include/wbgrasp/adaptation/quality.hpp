@@ -12,14 +12,18 @@
 // to the quality difference, with a heavier constant when an unacceptable candidate outranks an
 // optimal one; plus a penalty when an object's best quality is below a floor (0.1), which keeps the
 // coefficients from all going to zero. Simulated annealing minimises it over w >= 0.
-// The objective is evaluated in O(n log n) per object (sorted by quality, with running sums per
-// label), not over all O(n^2) pairs.
+// The objective is evaluated in O(n log n) per object (per-label sorted qualities with prefix
+// sums), not over all O(n^2) pairs. Two choices of ours: a margin (a pair closer than 0.02 in
+// quality counts as out of order), without which all-zero coefficients tie every candidate at
+// quality 1 and score a perfect 0; and the constants (the thesis gives none): 10 for unacceptable
+// over optimal, 1 for the other two kinds of pair, 100 per unit of best quality below 0.1.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -117,44 +121,47 @@ struct RankObjectiveTpl {
   S unacceptable_over_acceptable = S(1);
   S acceptable_over_optimal = S(1);
   S best_quality_floor = S(0.1);  ///< an object's best quality below this is penalised
-  S below_floor = S(10);          ///< per unit below the floor
+  S below_floor = S(100);         ///< per unit below the floor
+  S margin = S(0.02);             ///< a pair closer than this counts as out of order (see rank_penalty)
 };
 using RankObjective = RankObjectiveTpl<double>;
 
-/// The rank-order objective of one object's qualities q (index for index with labels).
-/// Complexity O(n log n).
+/// The rank-order objective of one object's qualities q (index for index with labels): for every
+/// pair of a lower label i and a higher label j with q_i > q_j - margin, K(l_i, l_j) (q_i - q_j +
+/// margin); plus the floor penalty. The margin is ours: with the thesis's plain differences, all
+/// coefficients zero give every candidate quality 1, no pair out of order and a zero objective, so
+/// ties must cost something. Complexity O(n log n).
 template <Scalar S>
 [[nodiscard]] S rank_penalty(std::span<const S> q, std::span<const CandidateLabel> labels,
                              const RankObjectiveTpl<S>& k = {}) {
   const std::size_t n = q.size();
   if (n == 0) return S(0);
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return q[a] > q[b]; });
-  // K[lower][higher]: the constant for a lower label ranked above a higher one
+  // K[lower][higher]: the constant for a lower label ranked above (or within the margin of) a higher one
   const S K[3][3] = {{S(0), k.unacceptable_over_acceptable, k.unacceptable_over_optimal},
                      {S(0), S(0), k.acceptable_over_optimal},
                      {S(0), S(0), S(0)}};
-  std::array<S, 3> sum{};  // qualities of the candidates seen so far (higher quality), per label
-  std::array<std::size_t, 3> cnt{};
-  S total{};
-  // Ties in quality are not out of order: process groups of equal quality together.
-  for (std::size_t a = 0; a < n;) {
-    std::size_t b = a;
-    while (b < n && q[order[b]] == q[order[a]]) ++b;
-    for (std::size_t t = a; t < b; ++t) {
-      const std::size_t j = order[t];
-      const auto lj = static_cast<std::size_t>(labels[j]);
-      for (std::size_t li = 0; li < lj; ++li) total += K[li][lj] * (sum[li] - S(cnt[li]) * q[j]);
-    }
-    for (std::size_t t = a; t < b; ++t) {
-      const auto l = static_cast<std::size_t>(labels[order[t]]);
-      sum[l] += q[order[t]];
-      ++cnt[l];
-    }
-    a = b;
+  // per label: qualities in descending order and their prefix sums
+  std::array<std::vector<S>, 3> by_label;
+  for (std::size_t i = 0; i < n; ++i) by_label[static_cast<std::size_t>(labels[i])].push_back(q[i]);
+  std::array<std::vector<S>, 3> prefix;
+  for (std::size_t l = 0; l < 3; ++l) {
+    std::sort(by_label[l].begin(), by_label[l].end(), std::greater<S>());
+    prefix[l].assign(by_label[l].size() + 1, S(0));
+    for (std::size_t i = 0; i < by_label[l].size(); ++i) prefix[l][i + 1] = prefix[l][i] + by_label[l][i];
   }
-  const S best = q[order.front()];
+  S total{};
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto lj = static_cast<std::size_t>(labels[j]);
+    const S threshold = q[j] - k.margin;
+    for (std::size_t li = 0; li < lj; ++li) {
+      const auto& v = by_label[li];
+      // count of v (descending) with v > threshold
+      const std::size_t cnt = static_cast<std::size_t>(
+          std::upper_bound(v.begin(), v.end(), threshold, std::greater<S>()) - v.begin());
+      total += K[li][lj] * (prefix[li][cnt] - S(cnt) * threshold);
+    }
+  }
+  const S best = *std::max_element(q.begin(), q.end());
   if (best < k.best_quality_floor) total += k.below_floor * (k.best_quality_floor - best);
   return total;
 }

@@ -1,0 +1,326 @@
+// wbgrasp adapt, wbgrasp learn: adapt a template grasp to an object (thesis ch. 6), and learn the
+// quality coefficients from labelled candidates (6.6).
+//
+//   wbgrasp adapt OBJECT.json [--template ID] [--database FILE] [--coefficients FILE] [--robot FILE]
+//                 [--group-sets thesis|contiguous-runs|with-gaps] [--top N] [--out SEQ.json] [--json]
+//
+// Without --template the template is the database's choice (select). Every candidate (functional
+// group sets of both objects, rotation, flip; 6.2) is scored by the ten penalties and ranked by
+// quality with the coefficients (default: the shipped, learned examples/data/adaptation/
+// coefficients.json). Prints the candidates best first, each with its groups, rotation, flip,
+// quality and ten penalties, then the best one's mapped contacts; --out writes the template's
+// sequence mapped onto the object through the best candidate (a grasp-sequence file, atomically).
+//
+//   wbgrasp learn [--labels FILE] [--database FILE] [--robot FILE] [--out FILE] [--iterations N] [--seed S]
+//
+// Scores every candidate of every labelled object (examples/data/adaptation/labels.json by
+// default) against its labelled template, then anneals the coefficients on the rank-order
+// objective from all-ones, and writes them (default: print only). Exit 1 if some object's best
+// candidate is labelled unacceptable with the learned coefficients.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "wbgrasp/adaptation/adapt.hpp"
+#include "wbgrasp/io/adaptation_json.hpp"
+#include "wbgrasp/io/database_json.hpp"
+#include "wbgrasp/io/object_json.hpp"
+#include "wbgrasp/io/robot_json.hpp"
+#include "wbgrasp/io/sequence_json.hpp"
+#include "wbgrasp/selection/database.hpp"
+
+namespace wbgrasp::tool {
+
+namespace {
+
+using io::Json;
+
+struct AdaptCommandOptions {
+  std::string object;
+  int template_id = 0;  // 0: the database's choice
+  std::string database;
+  std::string coefficients;
+  std::string robot;
+  std::string group_sets;  // empty: the coefficients file's
+  std::size_t top = 10;
+  std::string out;
+  bool json = false;
+};
+
+Json penalties_json(const Penalties& p) {
+  Json j = Json::object();
+  for (std::size_t i = 0; i < penalty_count; ++i) j[std::string(name_of(static_cast<Penalty>(i)))] = p.values[i];
+  return j;
+}
+
+Json contact_json(const KeyframeContact& c, const RigidTransform<double>& X_WO) {
+  return Json{{"part", name_of(c.part)},
+              {"p_O", json_vec(c.p_O)},
+              {"p_W", json_vec(X_WO * c.p_O)},
+              {"n_O", json_vec(c.n_O)},
+              {"distance", c.distance}};
+}
+
+/// The keyframes' mapped contacts (non-table, and the hands' knuckle contacts).
+void for_each_mapped_contact(const GraspSequence& s,
+                             const std::function<void(std::size_t, const KeyframeContact&)>& f) {
+  for (std::size_t k = 0; k < s.keyframes.size(); ++k) {
+    const Keyframe& kf = s.keyframes[k];
+    for (Side side : both_sides)
+      if (const auto& h = kf.hands[index_of(side)].contact) f(k, *h);
+    for (const KeyframeContact& c : kf.contacts)
+      if (c.part != BodyPart::table) f(k, c);
+  }
+}
+
+int run_adapt(const AdaptCommandOptions& opt) {
+  const std::optional<ObjectModel> m = read_or_report(io::read_object(opt.object));
+  if (!m) return exit_bad_input;
+  const std::optional<TemplateDatabase> db = read_or_report(io::read_database(opt.database));
+  if (!db) return exit_bad_input;
+  const std::optional<io::CoefficientsFile> coeffs = read_or_report(io::read_coefficients(opt.coefficients));
+  if (!coeffs) return exit_bad_input;
+  const std::optional<RobotModel> robot = read_or_report(io::read_robot(opt.robot));
+  if (!robot) return exit_bad_input;
+  AdaptOptions ao;
+  ao.match.rules = coeffs->group_sets;
+  if (!opt.group_sets.empty()) {
+    const auto r = group_set_rules_from_name(opt.group_sets);
+    if (!r) {
+      report("--group-sets: must be thesis, contiguous-runs or with-gaps, got " + io::json_string(opt.group_sets));
+      return exit_bad_input;
+    }
+    ao.match.rules = *r;
+  }
+  if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
+  const PlacedObject placed = place_on_table(*m);
+  int template_id = opt.template_id;
+  if (template_id == 0) {
+    io::Result<TemplateRanking> ranked = db->rank(placed);
+    if (!ranked || !ranked.value().selected()) {
+      report(opt.object + ": no template can be selected" + (ranked ? "" : ": " + ranked.error().message));
+      return exit_bad_input;
+    }
+    template_id = *ranked.value().selected();
+  }
+  const GraspSequence* templ = db->find_template(template_id);
+  if (templ == nullptr) {
+    report("--template: no template " + std::to_string(template_id) + " in the database " + opt.database);
+    return exit_bad_input;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Adaptation a = adapt_candidates(*robot, *templ, placed, coeffs->coefficients, ao);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (a.candidates.empty()) {
+    report(opt.object + ": no candidate alignment with template " + std::to_string(template_id));
+    return exit_failed;
+  }
+  const GraspSequence mapped = map_sequence(*robot, *templ, placed, a.candidates.front().match, ao);
+  if (!opt.out.empty()) {
+    if (auto w = io::write_sequence(opt.out, mapped); !w) {
+      report(w.error().message);
+      return exit_failed;
+    }
+  }
+  const std::size_t shown = std::min(opt.top, a.candidates.size());
+  if (opt.json) {
+    Json cands = Json::array();
+    for (std::size_t i = 0; i < a.candidates.size(); ++i) {
+      const AdaptationCandidate& c = a.candidates[i];
+      cands.push_back({{"rank", i + 1},
+                       {"index", c.index},
+                       {"template_groups", to_string(c.match.template_groups)},
+                       {"object_groups", to_string(c.match.object_groups)},
+                       {"rotation_deg", degrees_of(c.match.rotation)},
+                       {"flipped", c.match.flipped},
+                       {"quality", c.quality},
+                       {"penalties", penalties_json(c.penalties)}});
+    }
+    Json contacts = Json::array();
+    for_each_mapped_contact(mapped, [&](std::size_t k, const KeyframeContact& c) {
+      Json j = contact_json(c, mapped.keyframes[k].X_WO);
+      j["keyframe"] = k;
+      contacts.push_back(j);
+    });
+    const Json doc{{"file", opt.object},
+                   {"name", m->name},
+                   {"template", template_id},
+                   {"template_name", templ->name},
+                   {"group_sets", name_of(ao.match.rules)},
+                   {"candidate_count", a.candidates.size()},
+                   {"arm_fits", a.arm_fits},
+                   {"milliseconds", ms},
+                   {"candidates", cands},
+                   {"best_contacts", contacts}};
+    std::cout << doc.dump(2) << "\n";
+    return finish_output();
+  }
+  std::cout << m->name << " (" << opt.object << "): template " << template_id << " " << templ->name << ", "
+            << a.candidates.size() << " candidates (" << name_of(ao.match.rules) << " group sets), " << num(ms)
+            << " ms\n";
+  std::cout << "rank  quality   template -> object   rot  flip   penalties (1-10)\n";
+  for (std::size_t i = 0; i < shown; ++i) {
+    const AdaptationCandidate& c = a.candidates[i];
+    char line[160];
+    std::snprintf(line, sizeof line, "%4zu  %.6f  %8s -> %-8s  %4d  %-5s ", i + 1, c.quality,
+                  to_string(c.match.template_groups).c_str(), to_string(c.match.object_groups).c_str(),
+                  degrees_of(c.match.rotation), c.match.flipped ? "yes" : "no");
+    std::cout << line;
+    for (double v : c.penalties.values) std::cout << " " << num(v);
+    std::cout << "\n";
+  }
+  if (shown < a.candidates.size()) std::cout << "  ... " << a.candidates.size() - shown << " more (--top, --json)\n";
+  std::cout << "mapped contacts of the best candidate (object frame; world at the keyframe's guessed pose):\n";
+  for_each_mapped_contact(mapped, [&](std::size_t k, const KeyframeContact& c) {
+    std::cout << "  keyframe " << k << "  " << name_of(c.part) << "  p_O " << vec(c.p_O) << "  p_W "
+              << vec(mapped.keyframes[k].X_WO * c.p_O) << "\n";
+  });
+  if (!opt.out.empty()) std::cout << "wrote " << opt.out << "\n";
+  return finish_output();
+}
+
+struct LearnCommandOptions {
+  std::string labels;
+  std::string database;
+  std::string robot;
+  std::string out;
+  int iterations = 20000;
+  std::uint64_t seed = 1;
+};
+
+int run_learn(const LearnCommandOptions& opt) {
+  const std::optional<io::LabelsFile> labels = read_or_report(io::read_labels(opt.labels));
+  if (!labels) return exit_bad_input;
+  const std::optional<TemplateDatabase> db = read_or_report(io::read_database(opt.database));
+  if (!db) return exit_bad_input;
+  const std::optional<RobotModel> robot = read_or_report(io::read_robot(opt.robot));
+  if (!robot) return exit_bad_input;
+  if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
+  AdaptOptions ao;
+  ao.match.rules = labels->group_sets;
+  QualityCoefficients start;
+  start.w.fill(1.0);
+  std::vector<LabelledObject> objects;
+  std::vector<std::string> names;
+  for (const io::ObjectLabels& ol : labels->objects) {
+    const std::optional<ObjectModel> m = read_or_report(io::read_object(ol.object_path));
+    if (!m) return exit_bad_input;
+    const GraspSequence* templ = db->find_template(ol.template_id);
+    if (templ == nullptr) {
+      report(opt.labels + ": " + ol.json_path + ".template: no template " + std::to_string(ol.template_id) +
+             " in the database");
+      return exit_bad_input;
+    }
+    const Adaptation a = adapt_candidates(*robot, *templ, place_on_table(*m), start, ao);
+    LabelledObject lo;
+    bool any_optimal = false;
+    for (const AdaptationCandidate& c : a.candidates) {
+      lo.penalties.push_back(c.penalties);
+      lo.labels.push_back(ol.label(c.match));
+      any_optimal = any_optimal || lo.labels.back() == CandidateLabel::optimal;
+    }
+    if (!any_optimal) {
+      report(opt.labels + ": " + ol.json_path + ".optimal: matches none of the " + std::to_string(a.candidates.size()) +
+             " candidates of " + ol.object);
+      return exit_bad_input;
+    }
+    objects.push_back(std::move(lo));
+    names.push_back(m->name);
+  }
+  AnnealingOptions an;
+  an.iterations = opt.iterations;
+  an.seed = opt.seed;
+  const std::span<const LabelledObject> all(objects);
+  const AnnealingResult r = learn_coefficients(all, start, an);
+  io::CoefficientsFile f;
+  f.group_sets = labels->group_sets;
+  f.coefficients = r.coefficients;
+  io::LearningRecord rec;
+  rec.labels = std::filesystem::path(opt.labels).filename().string();
+  rec.objects = static_cast<int>(objects.size());
+  rec.best_acceptable = static_cast<int>(objects_with_best_at_least(all, r.coefficients, CandidateLabel::acceptable));
+  rec.best_optimal = static_cast<int>(objects_with_best_at_least(all, r.coefficients, CandidateLabel::optimal));
+  rec.objective = r.objective;
+  rec.seed = opt.seed;
+  rec.iterations = r.iterations;
+  f.learned = rec;
+  std::cout << "learned from " << objects.size() << " objects: best candidate acceptable or optimal for "
+            << rec.best_acceptable << ", optimal for " << rec.best_optimal
+            << " (from all-ones: " << objects_with_best_at_least(all, start, CandidateLabel::acceptable) << " and "
+            << objects_with_best_at_least(all, start, CandidateLabel::optimal) << "); objective "
+            << num(r.initial_objective) << " -> " << num(r.objective) << "\n";
+  for (std::size_t i = 0; i < penalty_count; ++i)
+    std::cout << "  " << name_of(static_cast<Penalty>(i)) << " " << num(r.coefficients.w[i]) << "\n";
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const std::span<const LabelledObject> one(&objects[i], 1);
+    if (objects_with_best_at_least(one, r.coefficients, CandidateLabel::acceptable) == 0)
+      std::cout << "  unacceptable best: " << names[i] << "\n";
+  }
+  if (!opt.out.empty()) {
+    if (auto w = io::write_coefficients(opt.out, f); !w) {
+      report(w.error().message);
+      return exit_failed;
+    }
+    std::cout << "wrote " << opt.out << "\n";
+  } else {
+    std::cout << io::format_coefficients(f);
+  }
+  if (const int rc = finish_output(); rc != exit_ok) return rc;
+  return rec.best_acceptable == rec.objects ? exit_ok : exit_failed;
+}
+
+}  // namespace
+
+void add_adapt_command(CLI::App& app, std::function<int()>& action) {
+  auto opt = std::make_shared<AdaptCommandOptions>();
+  opt->database = data_file("database.json");
+  opt->coefficients = data_file(std::filesystem::path("adaptation") / "coefficients.json");
+  opt->robot = default_robot_path();
+  CLI::App* cmd = app.add_subcommand(
+      "adapt",
+      "Adapt a template grasp to an object (thesis ch. 6): score every functional-group, rotation and flip "
+      "candidate by the ten penalties, rank them by quality, and map the template's contacts through the best");
+  cmd->add_option("object", opt->object, "Object file (.json)")->required()->type_name("OBJECT.json");
+  cmd->add_option("--template", opt->template_id, "Template id (1-7); default: the database's choice")
+      ->check(CLI::Range(1, 7))
+      ->type_name("ID");
+  cmd->add_option("--database", opt->database, "Template database file")->capture_default_str()->type_name("FILE");
+  cmd->add_option("--coefficients", opt->coefficients, "Quality coefficients file")
+      ->capture_default_str()
+      ->type_name("FILE");
+  cmd->add_option("--robot", opt->robot, "Robot file")->capture_default_str()->type_name("FILE");
+  cmd->add_option("--group-sets", opt->group_sets,
+                  "Group-set reading instead of the coefficients': thesis, contiguous-runs, with-gaps")
+      ->type_name("R");
+  cmd->add_option("--top", opt->top, "Candidates to print (text)")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--out", opt->out, "Write the sequence mapped through the best candidate")->type_name("SEQ.json");
+  cmd->add_flag("--json", opt->json, "Print a JSON document: every candidate with its penalties, the best's contacts");
+  cmd->callback([opt, &action] { action = [opt] { return run_adapt(*opt); }; });
+
+  auto lopt = std::make_shared<LearnCommandOptions>();
+  lopt->labels = data_file(std::filesystem::path("adaptation") / "labels.json");
+  lopt->database = opt->database;
+  lopt->robot = opt->robot;
+  CLI::App* learn = app.add_subcommand(
+      "learn",
+      "Learn the quality coefficients (thesis 6.6): score every candidate of every labelled object, then anneal "
+      "the coefficients on the rank-order objective; exit 1 unless every object's best candidate is acceptable");
+  learn->add_option("--labels", lopt->labels, "Labels file")->capture_default_str()->type_name("FILE");
+  learn->add_option("--database", lopt->database, "Template database file")->capture_default_str()->type_name("FILE");
+  learn->add_option("--robot", lopt->robot, "Robot file")->capture_default_str()->type_name("FILE");
+  learn->add_option("--out", lopt->out, "Write the coefficients file here (default: print it)")->type_name("FILE");
+  learn->add_option("--iterations", lopt->iterations, "Annealing iterations")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  learn->add_option("--seed", lopt->seed, "Annealing seed")->capture_default_str();
+  learn->callback([lopt, &action] { action = [lopt] { return run_learn(*lopt); }; });
+}
+
+}  // namespace wbgrasp::tool
