@@ -471,9 +471,11 @@ TEST_CASE("normalized_coordinates: centres, far points and flat boxes give finit
       phi = std::min(phi, test::implicit(g.primitives[k], Vec3<double>(g.X_OP[k].inverse() * x)));
     return std::abs(phi) < 1e-12;
   };
-  SUBCASE("the centre gives +z") {
+  SUBCASE("the centre gives a unit vector (a single primitive's centre is first projected onto its surface)") {
     for (const GroupShape& g : groups) {
-      if (g.single()) CHECK((normalized_coordinates(g, g.centre()) - Vec3<double>::UnitZ()).norm() == 0.0);
+      const Vec3<double> d = normalized_coordinates(g, g.centre());
+      CHECK(d.allFinite());
+      CHECK(std::abs(d.norm() - 1) < 1e-12);
       CHECK(point_from_normalized(g, Vec3<double>::Zero()).point.allFinite());
       CHECK(std::abs(point_from_normalized(g, Vec3<double>::Zero()).normal.norm() - 1) < 1e-12);
     }

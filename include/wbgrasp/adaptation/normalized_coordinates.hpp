@@ -140,19 +140,28 @@ Vec3<S> normalise_by_sizes(const Vec3<S>& r, const Vec3<S>& b) {
 /// a unit vector along g's object-frame axes.
 ///
 /// Single primitive (g.single()): s = (p_O - g.centre()) / g.box.sizes() component-wise,
-/// d = s / |s|. p_O is meant to be on the primitive's surface; any other point gives the DNC of
-/// its direction from the centre.
+/// d = s / |s|, where p_O is first moved to the nearest point of the primitive's surface: a
+/// recorded contact lies off the surface by the contact's penetration or gap, and on a thin box
+/// the DNC of a point 0.5 mm off a face is that of a point several millimetres along it (the ray
+/// from the centre through it leaves the box elsewhere), so the projection makes the mapping of a
+/// surface point exact and that of a nearby point stable.
 /// Multi-primitive group: p_O is first moved to the nearest point of the surface of g's bounding
 /// box (clamped when outside; projected onto the nearest face when inside, ties to the lower
 /// axis and, at a zero coordinate, to the + face, as nearest_point(BoxTpl) does), then scaled the
 /// same way relative to the box centre.
 ///
-/// The centre itself (a zero vector) gives +z; an axis of zero extent (a flat group) contributes
+/// A zero vector (a group's centre) gives +z (a single primitive's centre is first projected onto
+/// its surface, by nearest_point's tie rules); an axis of zero extent (a flat group) contributes
 /// 0. Never NaN for finite input. Complexity O(1), no allocation.
 template <Scalar S>
 [[nodiscard]] Vec3<S> normalized_coordinates(const GroupShapeTpl<S>& g, const std::type_identity_t<Vec3<S>>& p_O) {
   const Vec3<S> b = g.box.sizes();
-  if (g.single()) return detail::normalise_by_sizes<S>(Vec3<S>(p_O - g.centre()), b);
+  if (g.single()) {
+    const RigidTransform<S>& X_OP = g.X_OP.front();
+    const Vec3<S> p_P = X_OP.R.transpose() * (p_O - X_OP.p);
+    const Vec3<S> on_surface = X_OP * nearest_point(g.primitives.front(), p_P).point;
+    return detail::normalise_by_sizes<S>(Vec3<S>(on_surface - g.centre()), b);
+  }
   const Vec3<S> c = g.box.center();
   const Vec3<S> q = nearest_point(BoxTpl<S>{S(0.5) * b}, Vec3<S>(p_O - c)).point;  // relative to c
   return detail::normalise_by_sizes<S>(q, b);
