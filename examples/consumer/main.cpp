@@ -1,9 +1,12 @@
 // A downstream program: places a mug-like object with the header-only core, checks its mass
-// properties in Simbody through the adapter, and works on a point type of its own.
+// properties in Simbody through the adapter, works on a point type of its own, and uses the
+// selection (features, a k-d tree) and adaptation (functional groups) modules.
 #include <cmath>
 #include <cstdio>
 
+#include "wbgrasp/adaptation.hpp"
 #include "wbgrasp/geometry.hpp"
+#include "wbgrasp/selection.hpp"
 #include "wbgrasp/simbody/object_body.hpp"
 
 namespace user {
@@ -30,5 +33,14 @@ int main() {
   const double drop = placed.com_W().z() - flight.com_W.z();  // g t^2 / 2 = 0.04905 m
   std::printf("%s: mass %.4f kg, com (%.4f, %.4f, %.4f) m, Simbody %s drop in 0.1 s %.5f m\n", mug.name.c_str(),
               placed.mass_M.mass, com.x, com.y, com.z, wbgrasp::simbody::simbody_version().c_str(), drop);
-  return std::abs(drop - 0.5 * 9.81 * 0.01) < 1e-6 ? 0 : 1;
+  // the mug's eight features in its three rotations, and its nearest rotation by the k-d tree
+  const auto f = wbgrasp::rotated_features(placed);
+  const std::vector<wbgrasp::FeatureVector> vectors(f.begin(), f.end());
+  const wbgrasp::FeatureKdTreeTpl<double, std::vector<wbgrasp::FeatureVector>> tree(vectors);
+  const bool nearest_ok = tree.nearest(f[0], 1).front().index == 0;
+  // Figure 6.5: a two-primitive object has four functional group sets
+  const bool groups_ok = wbgrasp::group_sets(2, wbgrasp::GroupSetRules::thesis()).size() == 4;
+  std::printf("features: mass %.4f kg; nearest %s; group sets of two primitives: %zu\n", f[0][0],
+              nearest_ok ? "ok" : "WRONG", wbgrasp::group_sets(2, wbgrasp::GroupSetRules::thesis()).size());
+  return std::abs(drop - 0.5 * 9.81 * 0.01) < 1e-6 && nearest_ok && groups_ok ? 0 : 1;
 }
