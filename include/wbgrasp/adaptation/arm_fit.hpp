@@ -57,8 +57,10 @@
 //  - Collisions: a shape's depth in the object is its deepest penetration into any one primitive
 //    (geometry/convex_distance.hpp's distance_to_object semantics); the table's is the depth of its
 //    lowest point below z = 0, for shapes whose lowest point lies over the table top
-//    (geometry/table.hpp). Spheres and capsules both count (the humanoid's capsules overlap its
-//    spheres, so a penetration may count twice: the score is a consistent measure, not a volume).
+//    (geometry/table.hpp). By default only the hand's spheres count: they are its contact surfaces
+//    in the simulator, and the humanoid's capsules overlap them, so with use_capsules a
+//    penetration counts twice (the score is then a consistent measure, not a volume) and a check
+//    costs twice as long (capsules against boxes and cylinders run GJK/EPA).
 //    Only the fitted hands count (the thesis: "collisions between the hand and the object ... the
 //    hand and the table"); a hand whose preshape is not given keeps q_start's finger angles.
 //  - APPROXIMATION (push-out, the thesis's "second minimisation that tries to push the colliding
@@ -71,6 +73,11 @@
 //    within the three attempts (1.9 cm in all) and a deep one does not, and a hand inside a
 //    multi-primitive object gets pushes that cancel or toss it about, as the thesis observes.
 //    (push_by_depth asks instead to clear each shape by push_distance: depth + push_distance.)
+//  - Speed (named, ours): a push-out's IK runs at most push_ik_max_iterations (10) from the
+//    current fit, and the attempts end after one that did not lower the score
+//    (stop_pushing_when_no_better): a hand tossed back and forth inside an object gets no lower
+//    score from more pushes. Both cut the cost of the unreachable, deeply colliding candidates
+//    that are most of a multi-primitive object's list.
 //  - The sides are independent (only hand-object and hand-table collisions count), so each side
 //    keeps its own lowest of its four scores; the returned score is their sum (never more than
 //    the thesis's joint minimum over both arms' attempts).
@@ -124,15 +131,19 @@ struct ArmFitOptionsTpl {
   /// leave every colliding shape push_distance clear (depth + push_distance), which frees deep
   /// collisions too when their normals agree.
   bool push_by_depth = false;
-  int push_attempts = 3;              ///< push-out attempts after the first collision check
-  int ik_starts = 4;                  ///< IK starts of the awkwardness fit: q_start's arm, then seeded restarts
-  int ik_max_iterations = 40;         ///< IK iterations per start
-  int arm_part_passes = 2;            ///< IK solves for a side with lower or upper arm contacts
-  S arm_part_elbow_weight = S(0.1);   ///< elbow target weight beside a hand contact (palm weight 1)
-  S position_tolerance = S(1e-4);     ///< IK: a position target is met within this, m
-  S orientation_tolerance = S(1e-3);  ///< IK: the orientation target is met within this, rad
-  std::uint64_t seed = 1;             ///< seeds the IK restarts (same inputs and seed, same result)
-  TableTpl<S> table;                  ///< the table top's extent (only shapes over it meet it)
+  int push_attempts = 3;                    ///< push-out attempts after the first collision check
+  int push_ik_max_iterations = 10;          ///< IK iterations of a push-out (a small shift from a warm start)
+  bool stop_pushing_when_no_better = true;  ///< end the push-outs after one that did not lower the score
+  bool use_capsules = false;                ///< also the hand's capsules in the collision score (see the file comment)
+  int ik_starts = 2;                        ///< IK starts of the awkwardness fit: q_start's arm, then seeded restarts
+  int ik_max_iterations = 40;               ///< IK iterations per start
+  double ik_stall = 0.01;                   ///< IK: a start ends after 3 steps in a row each gaining < 1 % of the cost
+  int arm_part_passes = 2;                  ///< IK solves for a side with lower or upper arm contacts
+  S arm_part_elbow_weight = S(0.1);         ///< elbow target weight beside a hand contact (palm weight 1)
+  S position_tolerance = S(1e-4);           ///< IK: a position target is met within this, m
+  S orientation_tolerance = S(1e-3);        ///< IK: the orientation target is met within this, rad
+  std::uint64_t seed = 1;                   ///< seeds the IK restarts (same inputs and seed, same result)
+  TableTpl<S> table;                        ///< the table top's extent (only shapes over it meet it)
 };
 using ArmFitOptions = ArmFitOptionsTpl<double>;
 
@@ -280,8 +291,10 @@ HandCollisionTpl<S> hand_collisions(const RobotModelTpl<S>& robot, const RobotDa
       const Vec3<S> c = X * s.p_LC;
       add_shape_collisions(CollisionShapeTpl<S>{Kind::sphere, c, c, s.radius}, primitives, opt, out);
     }
-    for (const auto& c : L.capsules)
-      add_shape_collisions(CollisionShapeTpl<S>{Kind::capsule, X * c.p_LA, X * c.p_LB, c.radius}, primitives, opt, out);
+    if (opt.use_capsules)
+      for (const auto& c : L.capsules)
+        add_shape_collisions(CollisionShapeTpl<S>{Kind::capsule, X * c.p_LA, X * c.p_LB, c.radius}, primitives, opt,
+                             out);
   }
   out.score = opt.object_weight * out.object_depth + opt.table_weight * out.table_depth;
   if (out.colliding > 0) out.push /= static_cast<S>(out.colliding);
@@ -464,6 +477,7 @@ template <Scalar S>
     req.position_tolerance = options.position_tolerance;
     req.orientation_tolerance = options.orientation_tolerance;
     req.max_iterations = options.ik_max_iterations;
+    req.stall_relative_decrease = S(options.ik_stall);
     req.starts = options.ik_starts;
     req.seed = options.seed + index_of(s);
     if (sf.hand_contacts > 0) {
@@ -501,7 +515,8 @@ template <Scalar S>
           detail::arm_part_error(robot, data, s, contacts, X_WO) <= options.position_tolerance)
         break;  // the arm-part contacts are made: no further pass
     }
-    req.starts = 1;  // push-outs start from the fit
+    req.starts = 1;  // push-outs start from the fit, and move it a little
+    req.max_iterations = options.push_ik_max_iterations;
     sf.status = ik.status;
     sf.ik_palm_error = ik.palm_error;
     sf.ik_elbow_error = ik.elbow_error;
@@ -554,6 +569,8 @@ template <Scalar S>
         sf.best = current;
         sf.best_attempt = k;
         robot.set_arm(s, ik.angles, fit.q_collision);
+      } else if (options.stop_pushing_when_no_better) {
+        break;  // tossed back and forth (6.4.4): further pushes rarely help
       }
     }
   }

@@ -49,6 +49,12 @@ struct ArmIkRequestTpl {
   int max_iterations = 100;                 ///< per start
   int starts = 16;  ///< 1: the initial guess only; more: seeded restarts (16 reach 1000 of 1000 random reachable poses)
   std::uint64_t seed = 1;  ///< seeds the restarts (same inputs and seed, same result)
+  /// Stall test (0: off, the default): a start ends as a local minimum once `stall_steps`
+  /// accepted steps in a row each lowered the cost by less than this fraction of it. For callers
+  /// that only need the residual of targets that may be out of reach (adaptation's awkwardness,
+  /// 6.4.3), where the last iterations creep toward a limit.
+  S stall_relative_decrease = S(0);
+  int stall_steps = 3;
 };
 
 enum class IkStatus : std::uint8_t {
@@ -210,6 +216,7 @@ bool solve_arm_ik(const RobotModelTpl<S>& model, RobotDataTpl<S>& data, const Ve
     ++result.iterations;
     S cost = r.squaredNorm() / S(2);
     S lambda = S(1e-3);
+    int stalled = 0;
     IkStatus status = IkStatus::iteration_limit;
     for (int it = 0; it < request.max_iterations; ++it) {
       if (problem.met(e)) {
@@ -245,9 +252,12 @@ bool solve_arm_ik(const RobotModelTpl<S>& model, RobotDataTpl<S>& data, const Ve
         e = e_new;
         std::swap(r, r_new);
         std::swap(J, J_new);
+        stalled = request.stall_relative_decrease > S(0) && cost - cost_new < request.stall_relative_decrease * cost
+                      ? stalled + 1
+                      : 0;
         cost = cost_new;
         lambda = std::max(lambda * S(0.3), S(1e-12));
-        if (tiny) {
+        if (tiny || stalled >= std::max(1, request.stall_steps)) {
           status = problem.met(e) ? IkStatus::reached : IkStatus::local_minimum;
           break;
         }
