@@ -122,7 +122,7 @@ int run_adapt(const AdaptCommandOptions& opt) {
     report(opt.object + ": no candidate alignment with template " + std::to_string(template_id));
     return exit_failed;
   }
-  const GraspSequence mapped = map_sequence(*robot, *templ, placed, a.candidates.front().match, ao);
+  const GraspSequence mapped = map_sequence(*robot, *templ, placed, a.candidates.front().match);
   if (!opt.out.empty()) {
     if (auto w = io::write_sequence(opt.out, mapped); !w) {
       report(w.error().message);

@@ -113,8 +113,8 @@ TEST_CASE("adapt: the flipped template matches the mirror image of its object, c
   CHECK(mirrored_sign.X_WO().p.x() == doctest::Approx(-place_on_table(t.object).X_WO().p.x()));
   const Adaptation a = adapt_candidates(robot(), t, mirrored_sign, shipped_coefficients());
   const AdaptationCandidate& flipped = find(a, "[0][1]", "[0][1]", 0, true);
-  const AdaptationCandidate& self = find(adapt_candidates(robot(), t, place_on_table(t.object), shipped_coefficients()),
-                                         "[0][1]", "[0][1]", 0, false);
+  const Adaptation own = adapt_candidates(robot(), t, place_on_table(t.object), shipped_coefficients());
+  const AdaptationCandidate& self = find(own, "[0][1]", "[0][1]", 0, false);
   // as far as the contacts are off the surface, no farther (the self-match's own figure)
   CHECK(flipped.penalties[Penalty::contact_distance] == doctest::Approx(self.penalties[Penalty::contact_distance]));
   CHECK(flipped.penalties[Penalty::scaled_template] == 0);

@@ -58,9 +58,16 @@ struct TempDir {
 /// Runs `wbgrasp args...` with stdout and stderr captured in files of `scratch`.
 inline Run run(const fs::path& scratch, const std::vector<std::string>& args) {
   std::string cmd = quoted(WBGRASP_TOOL);
-  for (const std::string& a : args) cmd += " " + quoted(a);
+  // appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on " " + std::string&&
+  for (const std::string& a : args) {
+    cmd += ' ';
+    cmd += quoted(a);
+  }
   const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  cmd += " >" + quoted(out.string()) + " 2>" + quoted(err.string());
+  cmd += " >";
+  cmd += quoted(out.string());
+  cmd += " 2>";
+  cmd += quoted(err.string());
   const int status = std::system(cmd.c_str());
   Run r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

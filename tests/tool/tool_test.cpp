@@ -43,6 +43,13 @@ TEST_CASE("wbgrasp: --help and --version exit 0 and every subcommand has --help"
     CHECK(r.out.find("Usage: wbgrasp object") != std::string::npos);
     CHECK(r.err.empty());
   }
+  for (const std::string cmd : {"world", "demo", "select", "adapt", "learn"}) {
+    CAPTURE(cmd);
+    r = run(t.path, {cmd, "--help"});
+    CHECK(r.code == 0);
+    CHECK(r.out.find("Usage: wbgrasp " + cmd) != std::string::npos);
+    CHECK(r.err.empty());
+  }
 }
 
 TEST_CASE("wbgrasp: usage errors exit 2 with one line on stderr") {

@@ -274,12 +274,10 @@ inline std::vector<GroupShape> shapes_of(const PlacedObject& o, const GroupSet& 
 /// pose moved by the template object's own displacement since its start (a guess, named so:
 /// adjustment decides the real pose).
 [[nodiscard]] inline GraspSequence map_sequence(const RobotModel& robot, const GraspSequence& templ,
-                                                const PlacedObject& object, const GroupMatch& m,
-                                                const AdaptOptions& opt = {}) {
+                                                const PlacedObject& object, const GroupMatch& m) {
   const PlacedObject T = place_on_table(templ.object);
   const std::vector<GroupShape> shapes_T = detail::shapes_of(T, m.template_groups, m.flipped);
   const std::vector<GroupShape> shapes_N = detail::shapes_of(object, m.object_groups, false);
-  (void)opt;
   GraspSequence out;
   out.name = templ.name + " -> " + object.model.name;
   out.template_id = templ.template_id;

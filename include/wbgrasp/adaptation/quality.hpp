@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "wbgrasp/concepts/geometry.hpp"
+#include "wbgrasp/detail/splitmix.hpp"
 
 namespace wbgrasp {
 
@@ -156,8 +157,8 @@ template <Scalar S>
     for (std::size_t li = 0; li < lj; ++li) {
       const auto& v = by_label[li];
       // count of v (descending) with v > threshold
-      const std::size_t cnt = static_cast<std::size_t>(
-          std::upper_bound(v.begin(), v.end(), threshold, std::greater<S>()) - v.begin());
+      const std::size_t cnt =
+          static_cast<std::size_t>(std::upper_bound(v.begin(), v.end(), threshold, std::greater<S>()) - v.begin());
       total += K[li][lj] * (prefix[li][cnt] - S(cnt) * threshold);
     }
   }
@@ -225,30 +226,13 @@ struct AnnealingResultTpl {
 };
 using AnnealingResult = AnnealingResultTpl<double>;
 
-namespace detail {
-struct AnnealRandom {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
-  double normal() {  // Box-Muller, one of the pair
-    const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
-  }
-};
-}  // namespace detail
-
 /// Simulated annealing of the coefficients on the rank-order objective, from `start`.
 /// Deterministic for a seed. Complexity O(iterations x candidates x log candidates).
 template <Scalar S>
 [[nodiscard]] AnnealingResultTpl<S> learn_coefficients(std::span<const LabelledObjectTpl<S>> objects,
                                                        const QualityCoefficientsTpl<S>& start,
                                                        const AnnealingOptionsTpl<S>& opt = {}) {
-  detail::AnnealRandom rng{opt.seed};
+  detail::SplitMix rng{opt.seed};
   AnnealingResultTpl<S> r;
   QualityCoefficientsTpl<S> cur = start;
   S f_cur = rank_objective(objects, cur, opt.objective);

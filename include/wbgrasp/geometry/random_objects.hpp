@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "wbgrasp/detail/splitmix.hpp"
 #include "wbgrasp/geometry/resting_pose.hpp"
 
 namespace wbgrasp {
@@ -77,14 +78,6 @@ struct RandomObjectDraw {
 };
 
 namespace detail {
-
-/// SplitMix64 (Steele, Lea, Flood 2014): a well-mixed 64-bit hash used to derive seeds.
-inline std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 /// Uniform double in [0, 1) from the top 53 bits of one draw; the same on every platform.
 inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

@@ -163,20 +163,12 @@ inline Result<void> validate_database_manifest(const DatabaseManifest& m, std::s
 
 /// Parses the text of a database file (the manifest only; load_database reads what it lists).
 inline Result<DatabaseManifest> parse_database_manifest(std::string_view text, std::string_view source) {
-  Result<Json> doc = parse_json(text, source);
-  if (!doc) return doc.error();
-  try {
-    return detail::read_manifest_document(JsonField(doc.value(), source));
-  } catch (const detail::InputFailure& f) {
-    return Error{f.message};
-  }
+  return parse_document(text, source, detail::read_manifest_document);
 }
 
 /// Reads a database file's manifest.
 inline Result<DatabaseManifest> read_database_manifest(const std::filesystem::path& file) {
-  Result<std::string> text = read_text_file(file);
-  if (!text) return text.error();
-  return parse_database_manifest(text.value(), file.string());
+  return read_document(file, detail::read_manifest_document);
 }
 
 /// The text of a database file for m: deterministic, every key written, one listed file a line.

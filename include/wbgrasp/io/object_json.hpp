@@ -177,21 +177,13 @@ inline Result<void> validate_object(const ObjectModel& m, std::string_view sourc
 /// @param source what to call it in messages (normally the file name, e.g. "mug.json")
 /// @return the model, or an Error naming source, JSON path and bad value.
 inline Result<ObjectModel> parse_object(std::string_view text, std::string_view source) {
-  Result<Json> doc = parse_json(text, source);
-  if (!doc) return doc.error();
-  try {
-    return detail::read_object_document(JsonField(doc.value(), source));
-  } catch (const detail::InputFailure& f) {
-    return Error{f.message};
-  }
+  return parse_document(text, source, detail::read_object_document);
 }
 
 /// Reads an object file.
 /// @return the model, or an Error naming the file (as given), the JSON path and the bad value.
 inline Result<ObjectModel> read_object(const std::filesystem::path& file) {
-  Result<std::string> text = read_text_file(file);
-  if (!text) return text.error();
-  return parse_object(text.value(), file.string());
+  return read_document(file, detail::read_object_document);
 }
 
 /// The text of the object file for m: deterministic, keys in the documented order, every key

@@ -128,7 +128,8 @@ inline GraspSequence read_sequence_document(const JsonField& root) {
   expect_format(root, sequence_format_name);
   GraspSequence s;
   s.name = root.required("name").string();
-  if (auto t = root.optional("template")) s.template_id = static_cast<int>(t->integer(min_template_id, max_template_id));
+  if (auto t = root.optional("template"))
+    s.template_id = static_cast<int>(t->integer(min_template_id, max_template_id));
   s.robot = root.required("robot").string();
   s.object = read_object_document(root.required("object"));
   const JsonField list = root.required("keyframes");
@@ -142,7 +143,8 @@ inline GraspSequence read_sequence_document(const JsonField& root) {
   const Eigen::Index n = s.keyframes.front().q.size();
   for (std::size_t i = 0; i < keyframes.size(); ++i)
     if (s.keyframes[i].q.size() != n)
-      keyframes[i].required("q").fail_expected("as many joint angles as the first keyframe's (" + std::to_string(n) + ")");
+      keyframes[i].required("q").fail_expected("as many joint angles as the first keyframe's (" + std::to_string(n) +
+                                               ")");
   return s;
 }
 
@@ -163,7 +165,8 @@ inline std::string format_contact(const KeyframeContact& c) {
 
 inline std::string format_hand(const HandState& h) {
   std::string s = "{\"grasping\": " + std::string(h.grasping ? "true" : "false") +
-                  ", \"preshape\": " + json_string(name_of(h.preshape)) + ", \"force\": " + json_string(name_of(h.force));
+                  ", \"preshape\": " + json_string(name_of(h.preshape)) +
+                  ", \"force\": " + json_string(name_of(h.force));
   if (h.contact) s += ", \"contact\": " + format_contact(*h.contact);
   return s + "}";
 }
@@ -183,20 +186,12 @@ inline std::string indent(std::string_view text, std::string_view pad) {
 
 /// Parses the text of a grasp sequence file; `source` names it in messages.
 inline Result<GraspSequence> parse_sequence(std::string_view text, std::string_view source) {
-  Result<Json> doc = parse_json(text, source);
-  if (!doc) return doc.error();
-  try {
-    return detail::read_sequence_document(JsonField(doc.value(), source));
-  } catch (const detail::InputFailure& f) {
-    return Error{f.message};
-  }
+  return parse_document(text, source, detail::read_sequence_document);
 }
 
 /// Reads a grasp sequence file.
 inline Result<GraspSequence> read_sequence(const std::filesystem::path& file) {
-  Result<std::string> text = read_text_file(file);
-  if (!text) return text.error();
-  return parse_sequence(text.value(), file.string());
+  return read_document(file, detail::read_sequence_document);
 }
 
 /// The text of the sequence file for s (deterministic); an Error if its object breaks a rule.

@@ -42,9 +42,9 @@
 namespace wbgrasp::io {
 
 inline constexpr std::string_view stream_format_name = "wbgrasp-demonstration-stream";
-inline constexpr double max_stream_seconds = 600;  ///< s: a replay never runs longer
-inline constexpr double max_stream_reach = 5;      ///< m: targets farther from the origin are typos
-inline constexpr double default_stream_tail = 0.5; ///< s after the last sample when end_time is absent
+inline constexpr double max_stream_seconds = 600;   ///< s: a replay never runs longer
+inline constexpr double max_stream_reach = 5;       ///< m: targets farther from the origin are typos
+inline constexpr double default_stream_tail = 0.5;  ///< s after the last sample when end_time is absent
 
 [[nodiscard]] constexpr std::string_view name_of(GraspForce f) { return f == GraspForce::low ? "low" : "high"; }
 
@@ -96,7 +96,8 @@ inline DemonstrationStream read_stream_document(const JsonField& root) {
   DemonstrationStream s;
   s.name = root.required("name").string();
   if (s.name.empty()) root.required("name").fail_expected("a non-empty string");
-  if (auto t = root.optional("template")) s.template_id = static_cast<int>(t->integer(min_template_id, max_template_id));
+  if (auto t = root.optional("template"))
+    s.template_id = static_cast<int>(t->integer(min_template_id, max_template_id));
   if (auto d = root.optional("description")) s.description = d->string();
   const JsonField samples = root.required("samples");
   const auto list = samples.elements("a non-empty array of samples");
@@ -151,20 +152,12 @@ inline std::string format_stream_arm(const StreamArm& a) {
 
 /// Parses the text of a stream file; `source` names it in messages.
 inline Result<DemonstrationStream> parse_stream(std::string_view text, std::string_view source) {
-  Result<Json> doc = parse_json(text, source);
-  if (!doc) return doc.error();
-  try {
-    return detail::read_stream_document(JsonField(doc.value(), source));
-  } catch (const detail::InputFailure& f) {
-    return Error{f.message};
-  }
+  return parse_document(text, source, detail::read_stream_document);
 }
 
 /// Reads a stream file.
 inline Result<DemonstrationStream> read_stream(const std::filesystem::path& file) {
-  Result<std::string> text = read_text_file(file);
-  if (!text) return text.error();
-  return parse_stream(text.value(), file.string());
+  return read_document(file, detail::read_stream_document);
 }
 
 /// The text of the stream file for s: one sample a line, deterministic.

@@ -27,6 +27,7 @@
 #include <optional>
 #include <vector>
 
+#include "wbgrasp/detail/splitmix.hpp"
 #include "wbgrasp/robot/forward_kinematics.hpp"
 #include "wbgrasp/robot/robot_data.hpp"
 #include "wbgrasp/robot/robot_model.hpp"
@@ -78,18 +79,6 @@ struct ArmIkResultTpl {
 };
 
 namespace detail {
-
-/// splitmix64: a portable deterministic stream (std distributions differ between libraries).
-struct SplitMix {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
 
 template <Scalar S>
 struct ArmIkProblem {
