@@ -248,7 +248,7 @@ TEST_CASE("TemplateDatabase: a k-d tree and brute force rank random objects alik
 
 TEST_CASE("TemplateDatabase: add grows the database and refits the scaling, and refuses bad entries") {
   TemplateDatabase db = shipped();
-  db.set_scaling(FeatureScaling::log_standardised);  // the shipped log scaling has no statistics to refit
+  db.set_scaling(FeatureScaling::log_standardised);               // the shipped log scaling has no statistics to refit
   const ObjectModel newcomer = object_set("training")[0].object;  // 1-chess-pawn
   const FeatureVector mean_before = db.scaler().mean;
   REQUIRE(db.add({newcomer, 1, EntrySource::learned}).ok());
