@@ -149,8 +149,8 @@ TEST_CASE("record_demonstration: the hands are recorded by their knuckle contact
   const RigidTransform<double> X_WP = body_part_pose(robot, data, BodyPart::right_hand);
   CHECK((X_WP * right.contact->p_P - knuckle_W).norm() < 1e-9);
   CHECK((p_W - knuckle_W).norm() == doctest::Approx(right.contact->distance).epsilon(1e-6));
-  CHECK(std::abs(signed_distance(std::get<Cylinder>(object.model.primitives[0]),
-                                 (object.X_WM.inverse() * p_W))) < 1e-9);
+  CHECK(std::abs(signed_distance(std::get<Cylinder>(object.model.primitives[0]), (object.X_WM.inverse() * p_W))) <
+        1e-9);
   // the left hand neither grasps nor touches: no contact
   CHECK_FALSE(grasp.hands[index_of(Side::left)].contact);
 }
@@ -173,9 +173,9 @@ TEST_CASE("record_demonstration: a bump and a momentary loss leave the same keyf
   const RobotModel& robot = test::humanoid();
   const std::vector<Touch> plain{{BodyPart::table, 0, 1.5}, {BodyPart::right_hand, 1.0, 100}};
   std::vector<Touch> noisy = plain;
-  noisy.push_back({BodyPart::left_hand, 2.0, 2.2});           // a bump
-  noisy[1] = {BodyPart::right_hand, 1.0, 2.6};                // a momentary loss ...
-  noisy.push_back({BodyPart::right_hand, 2.8, 100});          // ... of 0.2 s
+  noisy.push_back({BodyPart::left_hand, 2.0, 2.2});   // a bump
+  noisy[1] = {BodyPart::right_hand, 1.0, 2.6};        // a momentary loss ...
+  noisy.push_back({BodyPart::right_hand, 2.8, 100});  // ... of 0.2 s
   ScriptedWorld w1(plain, 1.5), w2(noisy, 1.5);
   const Recording a = record_demonstration(robot, w1, jar(), grasp_stream(3.5));
   const Recording b = record_demonstration(robot, w2, jar(), grasp_stream(3.5));

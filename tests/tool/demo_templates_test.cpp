@@ -63,14 +63,18 @@ void check_sequence(const Template& t, const nlohmann::json& j) {
       CHECK(has(end["touching"], "left_hand"));
       CHECK(has(end["touching"], "right_hand"));
       break;
-    case 6: CHECK(has(end["touching"], "right_shoulder")); break;
+    case 6:
+      CHECK(has(end["touching"], "right_shoulder"));
+      break;
     case 7:
       CHECK(has(end["touching"], "torso"));
       CHECK(has(end["touching"], "left_upper_arm"));
       CHECK(has(end["touching"], "left_lower_arm"));
       CHECK_FALSE(has(end["touching"], "right_hand"));
       break;
-    default: CHECK(has(end["touching"], "right_hand")); break;
+    default:
+      CHECK(has(end["touching"], "right_hand"));
+      break;
   }
 }
 
@@ -96,7 +100,8 @@ TEST_CASE("demo templates: the seven shipped sequences have the thesis's keyfram
   }
 }
 
-TEST_CASE("demo templates: the palm-top stream replays to its shipped keyframes" * doctest::test_suite("physics-long")) {
+TEST_CASE("demo templates: the palm-top stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
   TempDir t;
   const Template& tp = templates[2];
   const nlohmann::json j = record(t, stream_file(tp), object_file(tp), t.path / "palm-top.json");
@@ -128,8 +133,10 @@ TEST_CASE("demo templates: a deliberate bump and a momentary loss record the sam
     CAPTURE(i);
     CHECK(noisy["keyframes"][i]["touching"] == plain["keyframes"][i]["touching"]);
     std::vector<std::string> a, b;
-    for (const auto& e : noisy["keyframes"][i]["events"]) a.push_back(e["part"].get<std::string>() + (e["gained"] == true ? "+" : "-"));
-    for (const auto& e : plain["keyframes"][i]["events"]) b.push_back(e["part"].get<std::string>() + (e["gained"] == true ? "+" : "-"));
+    for (const auto& e : noisy["keyframes"][i]["events"])
+      a.push_back(e["part"].get<std::string>() + (e["gained"] == true ? "+" : "-"));
+    for (const auto& e : plain["keyframes"][i]["events"])
+      b.push_back(e["part"].get<std::string>() + (e["gained"] == true ? "+" : "-"));
     CHECK(a == b);
   }
 }
