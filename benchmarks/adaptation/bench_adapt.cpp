@@ -276,12 +276,7 @@ void BM_AdaptPiece_ArmFits(benchmark::State& state) {
     for (std::size_t i = 0; i < P.matches.size(); ++i) {
       if (P.first[i].empty() || !(uncached || P.distinct[i])) continue;
       const GroupMatch& m = P.matches[i];
-      std::array<std::optional<Preshape>, 2> preshapes{};
-      for (Side s : both_sides) {
-        const HandState& h = kf.hands[index_of(s)];
-        if (h.contact || h.grasping) preshapes[index_of(m.flipped ? other(s) : s)] = h.preshape;
-      }
-      const Eigen::VectorXd q0 = m.flipped ? mirrored_configuration(robot, kf.q) : kf.q;
+      const auto [q0, preshapes] = initial_grasp_start(robot, kf, m.flipped);
       const ArmFit fit = fit_initial_grasp(robot, data, q0, X_WO, p.object.model, p.object.X_WM,
                                            std::span<const KeyframeContact>(P.first[i]), preshapes, opt.arm_fit);
       benchmark::DoNotOptimize(fit.awkwardness);
@@ -332,12 +327,7 @@ void BM_AdaptPiece_ArmFitVariants(benchmark::State& state) {
     for (std::size_t i = 0; i < P.matches.size(); ++i) {
       if (!P.distinct[i]) continue;
       const GroupMatch& m = P.matches[i];
-      std::array<std::optional<Preshape>, 2> preshapes{};
-      for (Side s : both_sides) {
-        const HandState& h = kf.hands[index_of(s)];
-        if (h.contact || h.grasping) preshapes[index_of(m.flipped ? other(s) : s)] = h.preshape;
-      }
-      const Eigen::VectorXd q0 = m.flipped ? mirrored_configuration(robot, kf.q) : kf.q;
+      const auto [q0, preshapes] = initial_grasp_start(robot, kf, m.flipped);
       const ArmFit fit = fit_initial_grasp(robot, data, q0, X_WO, p.object.model, p.object.X_WM,
                                            std::span<const KeyframeContact>(P.first[i]), preshapes, opt);
       benchmark::DoNotOptimize(fit.awkwardness);

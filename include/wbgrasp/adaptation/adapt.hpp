@@ -87,6 +87,21 @@ struct Adaptation {
   return c;
 }
 
+/// Where the arm fit of a candidate starts (6.4.3): the first arm keyframe's configuration and
+/// the preshapes of its hands that touch or grasp, mirrored for a flipped template.
+struct InitialGraspStart {
+  Eigen::VectorXd q;
+  std::array<std::optional<Preshape>, 2> preshapes{};
+};
+[[nodiscard]] inline InitialGraspStart initial_grasp_start(const RobotModel& robot, const Keyframe& kf, bool flipped) {
+  InitialGraspStart r{flipped ? mirrored_configuration(robot, kf.q) : kf.q, {}};
+  for (Side s : both_sides) {
+    const HandState& h = kf.hands[index_of(s)];
+    if (h.contact || h.grasping) r.preshapes[index_of(flipped ? other(s) : s)] = h.preshape;
+  }
+  return r;
+}
+
 namespace detail {
 
 /// A template contact: where it is in the sequence, and the primitive it lies on.
@@ -244,12 +259,7 @@ inline std::vector<GroupShape> shapes_of(const PlacedObject& o, const GroupSet& 
       auto it = fit_cache.find(key);
       if (it == fit_cache.end()) {
         const Keyframe& kf = templ.keyframes[static_cast<std::size_t>(T.first_arm_keyframe)];
-        std::array<std::optional<Preshape>, 2> preshapes{};
-        for (Side s : both_sides) {
-          const HandState& h = kf.hands[index_of(s)];
-          if (h.contact || h.grasping) preshapes[index_of(m.flipped ? other(s) : s)] = h.preshape;
-        }
-        const Eigen::VectorXd q0 = m.flipped ? mirrored_configuration(robot, kf.q) : kf.q;
+        const auto [q0, preshapes] = initial_grasp_start(robot, kf, m.flipped);
         const ArmFitTpl<double> fit =
             fit_initial_grasp(robot, data, q0, object.X_WO(), object.model, object.X_WM,
                               std::span<const KeyframeContact>(first), preshapes, opt.arm_fit);
