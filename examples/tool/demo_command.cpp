@@ -2,7 +2,8 @@
 // world and keep its grasp sequence; show a recorded sequence.
 //
 //   wbgrasp demo record STREAM.json --object OBJECT.json --out SEQUENCE.json
-//                       [--robot ROBOT.json] [--mesh-edge M] [--merge-window S] [--bump-window S]
+//                       [--robot ROBOT.json] [--contact analytic|mesh] [--mesh-edge M] [--merge-window S]
+//                       [--bump-window S]
 //                       [--loss-window S] [--json]
 //   wbgrasp demo show SEQUENCE.json [--json]
 //   wbgrasp demo teleop --object OBJECT.json --out STREAM.json ...   (teleop_command.cpp)
@@ -20,6 +21,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "contact_option.hpp"
 #include "wbgrasp/demonstration/record_demonstration.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/io/object_json.hpp"
@@ -37,6 +39,7 @@ using io::Json;
 struct RecordArgs {
   std::string stream, object, out, robot;
   double mesh_edge = simbody::WorldOptions{}.max_mesh_edge;
+  std::string contact = "analytic";
   ReductionOptions reduction;
   bool json = false;
 };
@@ -144,6 +147,7 @@ int run_record(const RecordArgs& a) {
 
   simbody::WorldOptions wo;
   wo.max_mesh_edge = a.mesh_edge;
+  wo.contact = contact_model(a.contact);
   const auto wall0 = std::chrono::steady_clock::now();
   simbody::RobotWorld world(robot.value(), placed, wo);
   RecordOptions ro;
@@ -175,6 +179,12 @@ int run_record(const RecordArgs& a) {
     j["simulated_seconds"] = simulated;
     j["wall_seconds"] = wall;
     j["real_time_factor"] = wall > 0 ? simulated / wall : 0;
+    const simbody::SimulationStatistics st = world.simulation().statistics();
+    j["integrator"] = {{"steps", st.steps},
+                       {"realizations", st.realizations},
+                       {"error_test_failures", st.error_test_failures},
+                       {"convergence_failures", st.convergence_failures},
+                       {"restarts", st.restarts}};
     std::cout << j.dump(2) << "\n";
   } else {
     print_sequence(rec.sequence);
@@ -186,6 +196,9 @@ int run_record(const RecordArgs& a) {
               << num(r.worst_elbow_error) << " m\n"
               << "  real time      x" << num(wall > 0 ? simulated / wall : 0) << " (" << num(simulated) << " s in "
               << num(wall) << " s)\n"
+              << "  integrator     " << world.simulation().statistics().steps << " steps, "
+              << world.simulation().statistics().realizations << " evaluations, "
+              << world.simulation().statistics().restarts << " restarts\n"
               << "  written        " << a.out << "\n";
   }
   if (!r.held) report(a.stream + ": the object is not held off the table at the end: " + r.why_not_held);
@@ -219,7 +232,9 @@ void add_demo_command(CLI::App& app, std::function<int()>& action) {
   r->add_option("--object", rec->object, "Object file (.json)")->required()->type_name("OBJECT.json");
   r->add_option("--out", rec->out, "Grasp sequence file to write")->required()->type_name("SEQUENCE.json");
   r->add_option("--robot", rec->robot, "Robot file (default: the shipped humanoid)")->type_name("ROBOT.json");
-  r->add_option("--mesh-edge", rec->mesh_edge, "Longest edge of the object's contact mesh, m")->capture_default_str();
+  add_contact_option(r, rec->contact);
+  r->add_option("--mesh-edge", rec->mesh_edge, "With --contact mesh, the longest edge of the object's contact mesh, m")
+      ->capture_default_str();
   r->add_option("--merge-window", rec->reduction.merge_window, "Events within this of a keyframe's first merge, s")
       ->capture_default_str();
   r->add_option("--bump-window", rec->reduction.bump_window, "A gain and loss closer than this is a bump, s")

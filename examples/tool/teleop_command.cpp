@@ -36,6 +36,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "contact_option.hpp"
 #include "wbgrasp/demonstration/record_demonstration.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
@@ -78,6 +79,7 @@ struct TeleopArgs {
   std::string object, out, robot, name;
   double max_seconds = 120;
   int template_id = 0;
+  std::string contact = "analytic";
 };
 
 /// What one arm's trackers and switch say now.
@@ -244,7 +246,8 @@ class Session {
   }
 
   /// One tick's arm angles: each arm's targets by inverse kinematics from q_cmd (the previous
-  /// solution), as record_demonstration does.
+  /// command), the step limited to RecordOptions::max_joint_step per joint, as
+  /// record_demonstration does.
   void solve(Eigen::VectorXd& q_cmd) {
     const RecordOptions o;
     for (Side s : both_sides) {
@@ -254,7 +257,7 @@ class Session {
       targets.palm_orientation = a.orientation;
       targets.elbow = a.elbow;
       const ArmIkResult r = solve_arm_ik(robot_, data_, q_cmd, tracking_ik_request(s, targets, o));
-      robot_.set_arm(s, r.angles, q_cmd);
+      robot_.set_arm(s, limit_joint_step(robot_.arm_angles(s, q_cmd), r.angles, o.max_joint_step), q_cmd);
       a.palm_error = r.palm_error;
     }
   }
@@ -406,7 +409,9 @@ int run_teleop(const TeleopArgs& a) {
   // the output's directory must exist before a person spends minutes demonstrating
   if (!output_directory_or_report(a.out)) return exit_bad_input;
 
-  simbody::RobotWorld world(robot.value(), placed);
+  simbody::WorldOptions world_options;
+  world_options.contact = contact_model(a.contact);
+  simbody::RobotWorld world(robot.value(), placed, world_options);
   Session session(robot.value(), q0);
   DemonstrationStream& stream = session.stream();
   stream.name = a.name.empty() ? object_name + "-teleop" : a.name;
@@ -521,6 +526,7 @@ void add_teleop_command(CLI::App& demo, std::function<int()>& action) {
       "the session (the stream so far is still written), 2 for bad input");
   t->add_option("--object", args->object, "Object file (.json)")->required()->type_name("OBJECT.json");
   t->add_option("--out", args->out, "Demonstration stream file to write")->required()->type_name("STREAM.json");
+  add_contact_option(t, args->contact);
   t->add_option("--robot", args->robot, "Robot file (default: the shipped humanoid)")->type_name("ROBOT.json");
   t->add_option("--max-seconds", args->max_seconds, "End after this much simulated time, s")->capture_default_str();
   t->add_option("--name", args->name, "The stream's name (default: the object's name + \"-teleop\")");

@@ -1,6 +1,7 @@
 // wbgrasp world: the simulated world of thesis ch. 3 (the robot at its table, one object).
 //
-//   wbgrasp world settle OBJECT.json [--seconds T] [--table-contact support|mesh] [--robot ROBOT.json] [--json]
+//   wbgrasp world settle OBJECT.json [--seconds T] [--contact analytic|mesh] [--table-contact support|mesh]
+//                        [--robot ROBOT.json] [--json]
 //
 // Places the object as its file says (resting on its lowest point), refuses it with exit 2 if it
 // cannot stand there (off the table top, overlapping the robot), then steps T simulated seconds
@@ -20,6 +21,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "contact_option.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/geometry/table.hpp"
 #include "wbgrasp/io/object_json.hpp"
@@ -38,6 +40,7 @@ struct SettleOptions {
   std::string robot;
   double seconds = 3.0;
   std::string table_contact = "support";
+  std::string contact = "analytic";
   bool json = false;
 };
 
@@ -57,6 +60,7 @@ int run_settle(const SettleOptions& opt) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   simbody::WorldOptions options;
+  options.contact = contact_model(opt.contact);
   options.table_support_points = opt.table_contact == "support";
   simbody::World world = simbody::make_world(robot.value(), placed, options);
   const auto wall_built = std::chrono::steady_clock::now();
@@ -123,6 +127,7 @@ int run_settle(const SettleOptions& opt) {
     j["real_time_factor"] = rtf;
     j["build_seconds"] = build_s;
     j["mesh_faces"] = world.object_mesh_faces();
+    j["contact"] = opt.contact;
     j["table_contact"] = opt.table_contact;
     j["support_spheres"] = world.object_support_spheres();
     std::cout << j.dump(2) << "\n";
@@ -155,10 +160,11 @@ void add_world_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("object", settle->object, "Object file (.json)")->required()->type_name("OBJECT.json");
   cmd->add_option("--seconds", settle->seconds, "Simulated seconds")->capture_default_str();
   cmd->add_option("--table-contact", settle->table_contact,
-                  "How the object meets the table: support (spheres at box corners and cylinder rims, fast) or mesh "
-                  "(its 2 mm meshes)")
+                  "With --contact mesh, how the object meets the table: support (spheres at box corners and "
+                  "cylinder rims, fast) or mesh (its 2 mm meshes)")
       ->check(CLI::IsMember({"support", "mesh"}))
       ->capture_default_str();
+  add_contact_option(cmd, settle->contact);
   cmd->add_option("--robot", settle->robot, "Robot file (default: the shipped humanoid)")->type_name("ROBOT.json");
   cmd->add_flag("--json", settle->json, "Print one JSON record, SI field names");
   cmd->callback([settle, &action] { action = [settle] { return run_settle(*settle); }; });

@@ -35,10 +35,14 @@ class ScriptedWorld {
   void reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO) {
     q_ = q, X0_ = X_WO, t_ = 0;
     ++resets;
+    targets = {q};
   }
   void set_gravity(bool) {}
   void set_table(bool) {}
-  void set_joint_targets(const Eigen::VectorXd& q) { q_ = q; }
+  void set_joint_targets(const Eigen::VectorXd& q) {
+    q_ = q;
+    targets.push_back(q);
+  }
   void command_hand(Side s, const HandCommand& c) { commands.emplace_back(s, c); }
   void step_to(double t) { t_ = t; }
   double time() const { return t_; }
@@ -55,6 +59,7 @@ class ScriptedWorld {
     return out;
   }
   std::vector<std::pair<Side, HandCommand>> commands;
+  std::vector<Eigen::VectorXd> targets;  ///< the reset configuration, then every tick's joint targets
   int resets = 0;
 
  private:
@@ -227,4 +232,79 @@ TEST_CASE("record_demonstration: a table contact reported only after the first s
   const Recording r2 = record_demonstration(robot, late2, jar(), grasp_stream(3.0), o);
   CHECK(r2.report.candidates.size() == 3);
   CHECK(r2.sequence.keyframes[0].time == 0);
+}
+
+TEST_CASE("limit_joint_step: a step beyond the limit is scaled to it on its largest joint, direction kept") {
+  ArmVectorTpl<double> previous, solution;
+  previous << 0.1, -0.2, 0.3, 0.0, 0.5, -0.6, 0.7;
+  ArmVectorTpl<double> step;
+  step << 0.2, -0.8, 0.1, 0.0, 0.4, 0.05, -0.3;  // the largest joint change 0.8 rad
+  solution = previous + step;
+  const ArmVectorTpl<double> limited = limit_joint_step(previous, solution, 0.05);
+  const ArmVectorTpl<double> taken = limited - previous;
+  CHECK(taken.cwiseAbs().maxCoeff() == doctest::Approx(0.05).epsilon(1e-12));
+  CHECK(taken[1] == doctest::Approx(-0.05).epsilon(1e-12));
+  CHECK((taken - step * (0.05 / 0.8)).cwiseAbs().maxCoeff() < 1e-15);  // the same direction
+  // within the limit, or no limit: the solution itself
+  const ArmVectorTpl<double> small = previous + step * (0.04 / 0.8);
+  CHECK(limit_joint_step(previous, small, 0.05) == small);
+  CHECK(limit_joint_step(previous, solution, 0) == solution);
+  CHECK(limit_joint_step(previous, previous, 0.05) == previous);
+}
+
+namespace {
+
+/// The right palm held, then its target jumping 0.3 m within one 10 ms tick, then held there.
+DemonstrationStream jump_stream() {
+  DemonstrationStream s = grasp_stream(1.5);
+  StreamSample hold, jump;
+  hold.time = 0.5;
+  hold.arm[index_of(Side::right)].palm = Vec3<double>(0.14, 0.30, 0.20);
+  jump.time = 0.51;
+  jump.arm[index_of(Side::right)].palm = Vec3<double>(0.14, 0.30, 0.50);
+  s.samples = {s.samples[0], hold, jump};
+  return s;
+}
+
+double largest_tick_change(const std::vector<Eigen::VectorXd>& targets) {
+  double m = 0;
+  for (std::size_t k = 1; k < targets.size(); ++k) m = std::max(m, (targets[k] - targets[k - 1]).cwiseAbs().maxCoeff());
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("record_demonstration: a jumping palm target moves the joint targets by at most the limit per tick") {
+  const RobotModel& robot = test::humanoid();
+  const RecordOptions limited;
+  REQUIRE(limited.max_joint_step == 0.05);
+  ScriptedWorld world({{BodyPart::table, 0, 100}});
+  const Recording r = record_demonstration(robot, world, jar(), jump_stream(), limited);
+  REQUIRE(world.targets.size() == 151);  // the reset and 150 ticks
+  CHECK(largest_tick_change(world.targets) <= limited.max_joint_step + 1e-12);
+  CHECK(r.report.limited_steps > 0);
+  // the arm still gets there: the palm at its new target at the end
+  RobotData data(robot);
+  forward_kinematics(robot, data, world.q());
+  CHECK((palm_point(robot, data, Side::right) - Vec3<double>(0.14, 0.30, 0.50)).norm() < 1e-3);
+
+  // without the limit the same replay jumps (so the check above can fail)
+  RecordOptions unlimited;
+  unlimited.max_joint_step = 0;
+  ScriptedWorld free_world({{BodyPart::table, 0, 100}});
+  const Recording f = record_demonstration(robot, free_world, jar(), jump_stream(), unlimited);
+  CHECK(largest_tick_change(free_world.targets) > 4 * limited.max_joint_step);
+  CHECK(f.report.limited_steps == 0);
+}
+
+TEST_CASE("record_demonstration: the joint step limit leaves an ordinary replay unchanged") {
+  const RobotModel& robot = test::humanoid();
+  RecordOptions unlimited;
+  unlimited.max_joint_step = 0;
+  ScriptedWorld a({{BodyPart::table, 0, 100}}), b({{BodyPart::table, 0, 100}});
+  const Recording ra = record_demonstration(robot, a, jar(), grasp_stream(2.0));
+  (void)record_demonstration(robot, b, jar(), grasp_stream(2.0), unlimited);
+  CHECK(ra.report.limited_steps == 0);
+  REQUIRE(a.targets.size() == b.targets.size());
+  for (std::size_t k = 0; k < a.targets.size(); ++k) CHECK(a.targets[k] == b.targets[k]);
 }

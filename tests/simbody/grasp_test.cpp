@@ -130,15 +130,25 @@ bool touches(const std::vector<simbody::PartTouch>& parts, simbody::ContactKind 
 }
 }  // namespace
 
-// About 7 s of wall time in Release (15 s before the table met support spheres instead of the
-// cylinder's 2 mm cap mesh).
-TEST_CASE(
-    "World grasp: three fingers close around an upright 5 cm cylinder and the arm lifts it 10 cm and holds it 3 s") {
+/// What the gripper scenario measured.
+struct GripResult {
+  double rest_height = 0;      ///< m, the cylinder's centre on the table before the grasp
+  std::vector<double> forces;  ///< N, each finger's grip at the end of the close
+  double lifted = 0;           ///< m
+  double slip = 0;             ///< m, largest displacement in the palm over the 3 s hold
+  double creep = 0;            ///< m/s, mean speed in the palm over the hold's last 2 s
+  bool held = false;           ///< touching the hand, not the table, at the end of the hold
+};
+
+/// Three fingers close around an upright cylinder (r 25 mm, 10 cm tall, 52 g), the arm lifts it
+/// 10 cm in 1 s and holds it 3 s, then lets it fall over a removed table; checks as it goes.
+GripResult grip_scenario(const bridge::WorldSettings& settings) {
+  GripResult result;
   const Gripper g = gripper();
   const double radius = 0.025, half_length = 0.05;
   const V p_WO(0, 0.35, half_length);
   const double z_wrist = 0.13, lift = 0.10;
-  simbody::World world(g.robot, cylinder(radius, half_length), {});
+  simbody::World world(g.robot, cylinder(radius, half_length), settings);
   const int hand = world.add_hand(g.hand);
   // finger servos softer than the arm's (full effort at 0.2 rad/s of speed error, not 0.01): a
   // 20 g phalanx under k_v = effort / 0.01 has a time constant of 1e-7 s, and CPodes failed with it
@@ -150,6 +160,7 @@ TEST_CASE(
   const auto wall0 = std::chrono::steady_clock::now();
   world.step_to(0.2);
   CHECK(world.touching_parts().size() == 1);  // the table only
+  result.rest_height = world.object_pose().p.z();
   world.grasp(hand, simbody::GraspForce::low);
   world.step_to(1.0);
   const auto phases = world.finger_phases(hand);
@@ -162,6 +173,9 @@ TEST_CASE(
     CHECK(forces[f] == doctest::Approx(g.hand.low_force).epsilon(0.25));
   }
   const double wall_close = seconds_since(wall0);
+  result.forces = forces;
+  const double z_closed = world.object_pose().p.z();
+  std::printf("grasp: closed, the cylinder %.3g mm above its rest height\n", (z_closed - p_WO.z()) * 1e3);
 
   // lift with the arm, 10 cm in 1 s, then hold 3 s
   const auto wall1 = std::chrono::steady_clock::now();
@@ -174,10 +188,17 @@ TEST_CASE(
   CHECK(!touches(world.touching_parts(), simbody::ContactKind::object_table, -1));
   CHECK(touches(world.touching_parts(), simbody::ContactKind::object_link, kHand));
   double slip = 0;
+  V rel_late = rel0;
   for (int k = 1; k <= 30; ++k) {
     world.step_to(2.5 + 0.1 * k);
     slip = std::max(slip, (in_palm(world) - rel0).norm());
+    if (k == 10) rel_late = in_palm(world);
   }
+  result.lifted = z_lifted - p_WO.z();
+  result.slip = slip;
+  result.creep = (in_palm(world) - rel_late).norm() / 2.0;
+  result.held = touches(world.touching_parts(), simbody::ContactKind::object_link, kHand) &&
+                !touches(world.touching_parts(), simbody::ContactKind::object_table, -1);
   const double wall_lift = seconds_since(wall1);
   std::printf(
       "grasp: lifted %.4f m, slip in the palm over 3 s %.3g m; real-time factor %.2f closing (1 s), %.2f "
@@ -197,7 +218,10 @@ TEST_CASE(
   std::printf("grasp: hand touched at %.3f s, table lost at %.3f s\n", t_hand, t_table_lost);
   CHECK(t_hand > 0.2);
   CHECK(t_hand < 1.0);
-  CHECK(t_table_lost > 1.0);
+  // with friction that sticks, the closing fingers' tips lift the 52 g cylinder off the table by
+  // tens of micrometres before the arm does (the table is lost then); it stays put otherwise
+  CHECK(t_table_lost > t_hand);
+  CHECK(std::abs(z_closed - p_WO.z()) < 1e-4);
   CHECK(t_table_lost < 2.5);
 
   // release over a removed table: the fingers open, the object falls free and the hand loses it
@@ -209,6 +233,30 @@ TEST_CASE(
   CHECK(world.touching_parts().empty());
   CHECK(!world.drain_contact_events().empty());
   CHECK(world.drain_contact_events().empty());  // drained
+  return result;
+}
+
+// About 1 s of wall time in Release with analytic contact (7 s with the mesh reference).
+TEST_CASE(
+    "World grasp: three fingers close around an upright 5 cm cylinder and the arm lifts it 10 cm and holds it 3 s") {
+  const GripResult r = grip_scenario({});
+  CHECK(r.held);
+  CHECK(r.slip < 5e-4);   // sticking friction: less than 0.5 mm over the hold
+  CHECK(r.creep < 5e-5);  // and no creep under the steady load (less than 0.05 mm/s)
+}
+
+TEST_CASE("World grasp: the mesh reference and the analytic contact agree on the gripper's grasp") {
+  bridge::WorldSettings mesh;
+  mesh.contact_model = bridge::ContactModel::mesh;
+  const GripResult m = grip_scenario(mesh);
+  const GripResult a = grip_scenario({});
+  std::printf("contact models: rest height mesh %.5f analytic %.5f m; lifted %.4f %.4f m; slip %.3g %.3g m\n",
+              m.rest_height, a.rest_height, m.lifted, a.lifted, m.slip, a.slip);
+  CHECK(m.held == a.held);
+  CHECK(std::abs(m.rest_height - a.rest_height) < 2e-4);
+  CHECK(std::abs(m.lifted - a.lifted) < 2e-3);
+  REQUIRE(m.forces.size() == a.forces.size());
+  for (std::size_t f = 0; f < m.forces.size(); ++f) CHECK(a.forces[f] == doctest::Approx(m.forces[f]).epsilon(0.2));
 }
 
 TEST_CASE("World contact events: a falling ball gains the table when it lands and loses it when the table goes") {

@@ -70,16 +70,47 @@ TEST_CASE("RobotWorld: contacts and events name body parts and the table") {
   const double mg = place_on_table(box_at(0.0, 0.35).model).mass_M.mass * 9.81;
   CHECK(fz == doctest::Approx(mg).epsilon(0.02));
 
-  // the object dropped onto the right palm's centre: the contact is on the right hand, its part
-  // point in the palm's frame where the palm's frame says the palm is
-  RobotData data(robot);
-  forward_kinematics(robot, data, world.q());
-  const RigidTransform<double> X_WH = body_part_pose(robot, data, BodyPart::right_hand);
-  (void)X_WH;
   world.set_table(false);
   world.step_to(1.0);
   CHECK(world.object_pose().p.z() < -1.0);  // no table: it fell
   bool lost_table = false;
   for (const simbody::PartEvent& e : world.contact_events()) lost_table |= !e.gained && e.part == BodyPart::table;
   CHECK(lost_table);
+}
+
+TEST_CASE("RobotWorld: a hand contact's point on the part is in the body part's frame, not the finger link's") {
+  const RobotModel& robot = test::humanoid();
+  RobotData data(robot);
+  forward_kinematics(robot, data, robot.neutral_configuration());
+  const int finger = robot.find_link("r_index_distal").value();
+  REQUIRE(finger != *robot.part_link(BodyPart::right_hand));  // the frames differ
+  const auto& sphere = robot.link(finger).spheres.front();
+  const Vec3<double> c_W = data.X_WL[static_cast<std::size_t>(finger)] * sphere.p_LC;
+  // a 1 cm ball overlapping the fingertip's sphere by 0.3 mm from above; no gravity, no table
+  ObjectModel m;
+  m.name = "ball";
+  m.primitives = {Sphere{0.01}};
+  simbody::WorldOptions options;
+  options.gravity = false;
+  options.table = false;
+  simbody::RobotWorld world(robot, place_on_table(m), options);
+  const double overlap = 3e-4;
+  world.reset(robot.neutral_configuration(),
+              {Mat3<double>::Identity(), c_W + (sphere.radius + 0.01 - overlap) * Vec3<double>::UnitZ()});
+  // read at the reset state: the ball is pushed off within milliseconds
+  const RigidTransform<double> X_WH = world.part_pose(BodyPart::right_hand);
+  const RigidTransform<double> X_WF = world.simulation().link_pose(finger);
+  int seen = 0;
+  for (const simbody::PartContact& c : world.contacts()) {
+    if (c.link != finger) continue;
+    ++seen;
+    CHECK(c.part == BodyPart::right_hand);
+    const Vec3<double> p_W = X_WH * c.p_P;  // the point on the fingertip's sphere
+    CHECK(std::abs((p_W - X_WF * sphere.p_LC).norm() - sphere.radius) < 1e-5);
+    CHECK((p_W - c.p_W).norm() <= 0.5 * c.depth + 1e-9);
+    CHECK(c.depth == doctest::Approx(overlap).epsilon(0.2));
+    // read in the finger link's frame instead, the point would be centimetres away
+    CHECK((X_WF * c.p_P - p_W).norm() > 0.01);
+  }
+  CHECK(seen == 1);
 }

@@ -38,12 +38,11 @@ struct PalmGraspOptions {
   /// down; the thumb, on the palm's +y side, then lies to the robot's left of the fingers.
   double finger_yaw = std::numbers::pi / 2;
   /// The cylinder's axis from the palm point toward the fingers (palm -z) and toward the thumb
-  /// (palm +y). Toward the thumb, the thumb's metacarpal rests against the cylinder's rim and
-  /// takes the fingers' push toward the wrist: the grasp controller gives every finger the same
-  /// force level, and the thumb's tip, pushing across the palm, cannot balance three fingers
-  /// pushing toward the wrist; centred under the palm point the cylinder shot out of the hand
-  /// within 50 ms of the lift.
-  double axis_offset = -0.005;
+  /// (palm +y). 1 cm toward the fingers keeps the thumb's metacarpal, which hangs below the palm's
+  /// surface, clear of the cylinder's rim on the way down: nearer the wrist (-5 mm, the value the
+  /// mesh contact's creeping friction allowed) the metacarpal catches the rim, and friction that
+  /// sticks tips the cylinder over by 5 degrees before the fingers close.
+  double axis_offset = 0.010;
   double lateral_offset = 0.02;
   double press = 0.0005;             ///< grasp pose: the palm surface this far below the cylinder's top
   double approach_clearance = 0.04;  ///< approach pose: the palm surface this far above the top

@@ -309,3 +309,61 @@ TEST_CASE("World::set_table: without the table the object falls, without gravity
   world.step_to(0.1);
   CHECK(std::abs(world.object_pose().p.z() - 0.5) < 1e-9);
 }
+
+TEST_CASE("World: objects dropped 5 mm onto the table come to rest where they were set, and do not bounce off") {
+  struct Case {
+    const char* name;
+    bridge::ObjectSpec object;
+    M3 R;
+    double z;  // the resting height of the origin
+  };
+  const std::vector<Case> cases{
+      {"box", box_object(V(0.05, 0.03, 0.02)), M3::Identity(), 0.02},
+      {"tilted box", box_object(V(0.03, 0.03, 0.03)), rot(V::UnitX(), kPi / 4), 0.03 * std::sqrt(2.0)},
+      {"lying cylinder", cylinder_object(0.03, 0.06), rot(V::UnitY(), kPi / 2), 0.03},
+      {"upright cylinder", cylinder_object(0.03, 0.06), M3::Identity(), 0.06},
+      {"sphere", sphere_object(0.04), M3::Identity(), 0.04}};
+  for (const Case& c : cases) {
+    CAPTURE(c.name);
+    simbody::World world({}, c.object, {});
+    world.reset({}, pose(c.R, V(0, 0.3, c.z + 0.005)));
+    double top_speed_after = 0, highest_after = 0;
+    for (int k = 1; k <= 100; ++k) {
+      world.step_to(0.01 * k);
+      if (world.time() > 0.2) {
+        top_speed_after = std::max(top_speed_after, world.object_velocity().norm());
+        highest_after = std::max(highest_after, world.object_pose().p.z() - c.z);
+      }
+    }
+    std::printf("drop %s: after 0.2 s at most %.3g m/s and %.3g m above its rest height; at 1 s %.3g m\n", c.name,
+                top_speed_after, highest_after, world.object_pose().p.z() - c.z);
+    CHECK(top_speed_after < 1e-3);                            // at rest, not launched
+    CHECK(highest_after < 1e-4);                              // no bounce
+    CHECK(std::abs(world.object_pose().p.z() - c.z) < 1e-4);  // on the table, sunk in by less than 0.1 mm
+    CHECK((world.object_pose().p.head<2>() - V(0, 0.3, 0).head<2>()).norm() < 1e-3);  // where it was dropped
+  }
+}
+
+TEST_CASE("World: the mesh reference and the analytic contact rest objects at the same heights within 0.2 mm") {
+  bridge::WorldSettings mesh;
+  mesh.contact_model = bridge::ContactModel::mesh;
+  const std::vector<std::pair<bridge::ObjectSpec, M3>> objects{{box_object(V(0.03, 0.02, 0.015)), M3::Identity()},
+                                                               {cylinder_object(0.025, 0.05), M3::Identity()},
+                                                               {cylinder_object(0.02, 0.05), rot(V::UnitY(), kPi / 2)},
+                                                               {sphere_object(0.03), M3::Identity()}};
+  for (const auto& [object, R] : objects) {
+    double z[2];
+    for (int m = 0; m < 2; ++m) {
+      simbody::World world({}, object, m == 0 ? mesh : bridge::WorldSettings{});
+      const double half_height = object.primitives[0].kind == bridge::PrimitiveKind::box      ? 0.015
+                                 : object.primitives[0].kind == bridge::PrimitiveKind::sphere ? 0.03
+                                 : R.isIdentity()                                             ? 0.05
+                                                                                              : 0.02;
+      world.reset({}, pose(R, V(0, 0.3, half_height)));
+      world.step_to(1.0);
+      z[m] = world.object_pose().p.z();
+    }
+    std::printf("rest heights: mesh %.6f m, analytic %.6f m\n", z[0], z[1]);
+    CHECK(std::abs(z[0] - z[1]) < 2e-4);
+  }
+}

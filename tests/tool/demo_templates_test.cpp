@@ -100,15 +100,15 @@ TEST_CASE("demo templates: the seven shipped sequences have the thesis's keyfram
   }
 }
 
-TEST_CASE("demo templates: the palm-top stream replays to its shipped keyframes" *
-          doctest::test_suite("physics-long")) {
+/// Replays template `index`'s stream and checks it against its shipped sequence: the same
+/// keyframes, at the same times, touching the same parts, the object held at the end.
+void replays_to_shipped(std::size_t index) {
   TempDir t;
-  const Template& tp = templates[2];
-  const nlohmann::json j = record(t, stream_file(tp), object_file(tp), t.path / "palm-top.json");
+  const Template& tp = templates[index];
+  const nlohmann::json j = record(t, stream_file(tp), object_file(tp), t.path / (stem(tp) + ".json"));
   check_sequence(tp, j);
   CHECK(j["held"] == true);
   CHECK(j["end_lift_m"].get<double>() > 0.05);
-  // the same keyframes, at the same times, as the shipped recording
   const Run shipped = run(t.path, {"demo", "show", sequence_file(tp).string(), "--json"});
   const nlohmann::json s = nlohmann::json::parse(shipped.out);
   REQUIRE(s["keyframes"].size() == j["keyframes"].size());
@@ -116,6 +116,36 @@ TEST_CASE("demo templates: the palm-top stream replays to its shipped keyframes"
     CHECK(s["keyframes"][i]["time"].get<double>() == doctest::Approx(j["keyframes"][i]["time"].get<double>()));
     CHECK(s["keyframes"][i]["touching"] == j["keyframes"][i]["touching"]);
   }
+}
+
+// One test per template, so that CTest runs them side by side: 5-25 s each with analytic contact.
+TEST_CASE("demo templates: the precision-top stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
+  replays_to_shipped(0);
+}
+TEST_CASE("demo templates: the precision-side stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
+  replays_to_shipped(1);
+}
+TEST_CASE("demo templates: the palm-top stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
+  replays_to_shipped(2);
+}
+TEST_CASE("demo templates: the palm-side stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
+  replays_to_shipped(3);
+}
+TEST_CASE("demo templates: the two-hand stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
+  replays_to_shipped(4);
+}
+TEST_CASE("demo templates: the over-shoulder stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
+  replays_to_shipped(5);
+}
+TEST_CASE("demo templates: the under-arm stream replays to its shipped keyframes" *
+          doctest::test_suite("physics-long")) {
+  replays_to_shipped(6);
 }
 
 TEST_CASE("demo templates: a deliberate bump and a momentary loss record the same keyframes" *
@@ -138,15 +168,5 @@ TEST_CASE("demo templates: a deliberate bump and a momentary loss record the sam
     for (const auto& e : plain["keyframes"][i]["events"])
       b.push_back(e["part"].get<std::string>() + (e["gained"] == true ? "+" : "-"));
     CHECK(a == b);
-  }
-}
-
-TEST_CASE("demo templates: every template stream replays to its keyframes" * doctest::test_suite("slow")) {
-  TempDir t;
-  for (const Template& tp : templates) {
-    CAPTURE(tp.name);
-    const nlohmann::json j = record(t, stream_file(tp), object_file(tp), t.path / (stem(tp) + ".json"));
-    check_sequence(tp, j);
-    CHECK(j["held"] == true);
   }
 }

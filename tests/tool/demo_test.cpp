@@ -50,7 +50,8 @@ TEST_CASE("demo record: bad input is refused with exit 2 before anything is simu
     CHECK(r.err.find("edge.json: pose.position") != std::string::npos);
   }
   SUBCASE("an output directory that does not exist") {
-    const Run r = run(t.path, {"demo", "record", stream, "--object", obj, "--out", (t.path / "no" / "s.json").string()});
+    const Run r =
+        run(t.path, {"demo", "record", stream, "--object", obj, "--out", (t.path / "no" / "s.json").string()});
     CHECK(r.code == 2);
     CHECK(r.err.find("does not exist") != std::string::npos);
   }

@@ -89,7 +89,7 @@ TEST_CASE("object sets: 7 templates and 21 example and 14 training objects load 
 }
 
 TEST_CASE("object sets: every example and training object settles on the table where its file puts it" *
-          doctest::test_suite("slow")) {
+          doctest::test_suite("physics-long")) {
   TempDir t;
   int settled = 0;
   for (const char* sub : {"examples", "training"}) {
@@ -105,6 +105,8 @@ TEST_CASE("object sets: every example and training object settles on the table w
       // it stays where it was put: no sliding, rolling or tipping away from its resting pose
       CHECK(j.at("displacement_m").get<double>() < 2e-3);
       CHECK(j.at("rotation_deg").get<double>() < 1.0);
+      CHECK(j.at("max_speed_last_second_m_s").get<double>() < 1e-3);  // nothing launched
+      CHECK(j.at("build_seconds").get<double>() < 0.1);
       settled += r.code == 0;
     }
   }

@@ -1,6 +1,7 @@
-// Issue 3's check of the world: every object of `object random --count 30 --seed 2` either
-// settles, or is refused with a reason (cannot be placed: exit 2; keeps moving or rests on the
-// robot: exit 1 with the reason in the report). About 1-2 minutes of simulation: labelled slow.
+// The world's check on random objects: every object of `object random --count 100 --seed 1`
+// either settles, or is refused with a reason (cannot be placed: exit 2; keeps moving or rests on
+// the robot: exit 1 with the reason in the report), and none is launched: in its last second no
+// object moves faster than 1 mm/s. About 25 s with analytic contact.
 #include <doctest/doctest.h>
 
 #include <map>
@@ -10,13 +11,13 @@
 
 using namespace wbgrasp::test;
 
-TEST_CASE("world settle: the 30 random objects of seed 2 each settle or are refused with a reason" *
-          doctest::test_suite("slow")) {
+TEST_CASE("world settle: the 100 random objects of seed 1 each settle or are refused with a reason" *
+          doctest::test_suite("physics-long")) {
   TempDir t;
-  const Run made = run(t.path, {"object", "random", "--count", "30", "--seed", "2", "--out", t.path.string()});
+  const Run made = run(t.path, {"object", "random", "--count", "100", "--seed", "1", "--out", t.path.string()});
   REQUIRE(made.code == 0);
   std::map<int, int> codes;
-  for (int i = 1; i <= 30; ++i) {
+  for (int i = 1; i <= 100; ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "random-%03d.json", i);
     const fs::path object = t.path / name;
@@ -33,6 +34,8 @@ TEST_CASE("world settle: the 30 random objects of seed 2 each settle or are refu
     }
     REQUIRE((r.code == 0 || r.code == 1));
     const nlohmann::json j = nlohmann::json::parse(r.out);
+    CHECK(j["max_speed_last_second_m_s"].get<double>() < 1e-3);  // nothing launched
+    CHECK(j["build_seconds"].get<double>() < 0.1);
     if (r.code == 0) {
       CHECK(j["settled"] == true);
       CHECK(j["moved_last_second_m"].get<double>() < 1e-3);
@@ -44,6 +47,6 @@ TEST_CASE("world settle: the 30 random objects of seed 2 each settle or are refu
     }
   }
   MESSAGE("settled " << codes[0] << ", kept moving " << codes[1] << ", cannot be placed " << codes[2]);
-  CHECK(codes[0] + codes[1] + codes[2] == 30);
-  CHECK(codes[0] >= 20);  // most random objects are stable where the generator put them
+  CHECK(codes[0] + codes[1] + codes[2] == 100);
+  CHECK(codes[0] >= 90);  // most random objects are stable where the generator put them (95 of 100)
 }

@@ -1,6 +1,8 @@
 // wbgrasp world settle: real Simbody runs of the shipped robot at its table with one object.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "tool_runner.hpp"
@@ -23,7 +25,19 @@ TEST_CASE("world settle: a small box on the table settles, as text and as JSON")
   CHECK(j["final_pose"]["position_m"][2].get<double>() == doctest::Approx(0.015).epsilon(0.01));
   CHECK(j["final_pose"]["position_m"][0].get<double>() == doctest::Approx(0.1).epsilon(1e-3));
   CHECK(j["real_time_factor"].get<double>() > 0);
-  CHECK(j["mesh_faces"].get<int>() > 1000);  // edges of at most 2 mm
+  CHECK(j["contact"] == "analytic");
+  CHECK(j["mesh_faces"].get<int>() == 0);       // no meshes: closed-form contact
+  CHECK(j["support_spheres"].get<int>() == 8);  // the box's corners meet the table
+  CHECK(j["build_seconds"].get<double>() < 0.1);
+
+  // the mesh reference: the same rest within 0.2 mm, on 2 mm meshes
+  const Run m = run(t.path, {"world", "settle", box.string(), "--seconds", "1.5", "--contact", "mesh", "--json"});
+  CHECK(m.code == 0);
+  const nlohmann::json jm = nlohmann::json::parse(m.out);
+  CHECK(jm["contact"] == "mesh");
+  CHECK(jm["mesh_faces"].get<int>() > 1000);  // edges of at most 2 mm
+  CHECK(std::abs(jm["final_pose"]["position_m"][2].get<double>() - j["final_pose"]["position_m"][2].get<double>()) <
+        2e-4);
 }
 
 TEST_CASE("world settle: a snowman lying on its side tips over and the report says it did not settle") {

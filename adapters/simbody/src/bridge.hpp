@@ -108,6 +108,17 @@ struct ObjectSpec {
   MassSpec mass;                          ///< in the object frame O
 };
 
+/// Nearest boundary point of a primitive to a point p_P given in the primitive's frame P: the
+/// point, the signed distance (negative inside) and the outward unit normal there, so that
+/// p_P = point + signed_distance * normal. The core's geometry kernel (geometry/nearest_point.hpp)
+/// answers it (contact_geometry.cpp, C++20) for the C++17 contact element.
+struct SurfacePoint {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double signed_distance = 0;
+};
+SurfacePoint nearest_surface_point(const PrimitiveSpec& primitive, const Eigen::Vector3d& p_P);
+
 /// A static obstacle welded to the world (a cradle, a wall): an object that never moves.
 struct FixtureSpec {
   ObjectSpec shape;
@@ -137,7 +148,51 @@ struct MaterialSpec {
 /// (a 30 cm box face is 45,000 springs); kept for comparison.
 enum class TableContact { support_points, mesh };
 
+/// How robot, object, table and fixtures touch.
+///
+/// analytic (the default): one force element (backend/analytic_contact.cpp) computes every contact in
+/// closed form from the core's geometry kernel: each robot contact sphere against each object and
+/// fixture primitive (sphere, box, finite cylinder: exact signed distance, nearest points, normal),
+/// robot spheres against each other where two links may collide, and the object against the table
+/// top and the fixtures through its support points (a box's eight corners, the points of a
+/// cylinder's two rims, a sphere's nearest point; exact for a plane, since a convex solid meets a
+/// plane at its support points, a cylinder up to its rim polygon). Hunt-Crossley normal force;
+/// friction an elastic spring anchored where the contact started sticking (AnalyticContactSettings).
+/// mesh (the reference): Simbody's CompliantContactSubsystem with the object's boxes and cylinders
+/// as triangle meshes of edges at most max_mesh_edge (elastic foundation), the robot's spheres and
+/// object spheres analytic (Hertz), Simbody's Stribeck friction at transition_velocity, and the
+/// table through support spheres or the meshes (TableContact). 10-100 times slower while hands touch.
+enum class ContactModel { analytic, mesh };
+
+/// The analytic contact's numbers (ContactModel::analytic). Normal force per contact
+/// f_n = k d^1.5 (1 + 1.5 c d'), d the overlap of the undeformed surfaces, no force when negative.
+/// Friction: f_t = -(k_t s + c_t v_t) capped at mu f_n, s the tangential stretch between two points,
+/// one on each body, anchored where the contact was at the last accepted step (keeping the capped
+/// stretch), v_t the slip velocity. k_t = mu f_el / stick_stretch (f_el = k d^1.5), so the elastic
+/// deflection at the friction limit is stick_stretch whatever the load, and c_t = stick_time k_t.
+/// A loaded contact that sticks does not creep (a purely velocity-dependent friction always does).
+struct AnalyticContactSettings {
+  /// N/m^1.5, a sphere (robot or object) against anything: about 0.5 mm at 1.5 N, 1.4 mm at 7 N
+  /// (prototypes: 1e6 took 1.6 times the integrator evaluations of 1e5 on a gripper).
+  double sphere_stiffness = 1e5;
+  double sphere_dissipation = 1;  ///< s/m
+  /// N/m^1.5, a support point (box corner, rim point, a sphere's lowest point) against the table
+  /// or a fixture: a 5 kg box on four corners sinks 0.06 mm.
+  double support_stiffness = 1e8;
+  /// s/m: a stiff, lightly damped support rings (c = 5 took 25 times the evaluations of 50).
+  double support_dissipation = 50;
+  double friction = 0.75;       ///< one coefficient, static = dynamic (3.2.1)
+  double stick_stretch = 1e-4;  ///< m, elastic tangential deflection at the friction limit
+  double stick_time = 2.5e-3;   ///< s, tangential damping per tangential stiffness
+  double rim_bump = 3e-5;       ///< m: a cylinder's rim polygon departs from the circle by at most this
+  /// m: surfaces this close count as touching in the contact records and events (with zero force),
+  /// so that an object placed on the table touches it from the start.
+  double touch_tolerance = 1e-6;
+};
+
 struct WorldSettings {
+  ContactModel contact_model = ContactModel::analytic;
+  AnalyticContactSettings analytic{};
   bool gravity = true;  ///< -9.81 m/s^2 along world z; switchable later
   double g = 9.81;
   bool table = true;                  ///< the table top at z = 0; switchable later (7.5)
@@ -162,7 +217,10 @@ struct WorldSettings {
   double max_mesh_edge = 0.002;         ///< m, longest triangle edge of an object mesh
   double accuracy = 1e-3;               ///< CPodes BDF/Newton
   int internal_step_limit = 100000000;  ///< CPodes' default of 500 ends stepTo early
-  std::vector<FixtureSpec> fixtures;    ///< static obstacles
+  /// s, the integrator's longest step (0: none). At rest CPodes' steps grow without bound, and a
+  /// contact that starts within a step of seconds is met late and deep.
+  double max_step = 0.01;
+  std::vector<FixtureSpec> fixtures;  ///< static obstacles
 
   // ---- the joint servo (3.3.1): tau = clamp(k_v (k_p (q_d - q) - u), -effort, effort)
   double servo_k_p = 10;  ///< 1/s, desired speed per radian of error
@@ -170,6 +228,11 @@ struct WorldSettings {
   /// Small is the thesis's "as much force as necessary, up to the maximum" (ODE's motors); at
   /// rest under a load tau the angle error is tau / (k_v k_p) = (tau / effort) (speed / k_p).
   double servo_saturation_speed = 0.01;
+  /// rad/s, the saturation speed of the hands' joints (World::add_hand sets their k_v from it), with
+  /// a smooth saturation tau = effort tanh(k_v (v_d - u) / effort) (the same slope at zero): a
+  /// 20 g phalanx on the arm's 0.01 rad/s would have a time constant of 1e-7 s, which makes the
+  /// integrator take tiny steps while fingers touch.
+  double hand_saturation_speed = 1.0;
   /// Joint stops: beyond a limit a one-sided spring of this stiffness per newton metre of the
   /// joint's effort (N m/rad per N m), Hunt-Crossley damped, pushes back without the effort cap.
   double limit_stiffness = 1000;
@@ -268,6 +331,17 @@ struct ContactEvent {
   PartId part;
 };
 
+/// What the integrator did since the world was built (counts, not seconds: they do not depend on
+/// the machine's load, so benchmarks and tuning compare them).
+struct SimulationStatistics {
+  long steps = 0;                 ///< integrator steps taken
+  long realizations = 0;          ///< evaluations of the equations of motion (Jacobian columns included)
+  long error_test_failures = 0;   ///< steps CPodes retried with a smaller step
+  long convergence_failures = 0;  ///< Newton iterations that did not converge
+  long restarts = 0;              ///< integrator restarts (a target jumped, a part touched or let go)
+  long contact_evaluations = 0;   ///< passes of the analytic contact element's force
+};
+
 class World;
 namespace detail {
 struct SceneHandles;  // backend/world_backend.hpp: the Simbody handles a viewer draws from
@@ -357,6 +431,7 @@ class World {
   int object_mesh_faces() const;
   double object_mesh_max_edge() const;
   int object_support_spheres() const;  ///< support spheres of TableContact::support_points
+  SimulationStatistics statistics() const;
 
  private:
   struct Impl;

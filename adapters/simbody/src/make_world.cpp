@@ -7,6 +7,9 @@ namespace wbgrasp::simbody {
 
 World make_world(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options) {
   bridge::WorldSettings settings;
+  settings.contact_model =
+      options.contact == ContactModel::mesh ? bridge::ContactModel::mesh : bridge::ContactModel::analytic;
+  settings.analytic.friction = options.friction;
   settings.gravity = options.gravity;
   settings.table = options.table;
   settings.transition_velocity = options.transition_velocity;

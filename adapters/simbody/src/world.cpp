@@ -135,5 +135,9 @@ std::vector<PartTouch> World::touching_parts() const {
 int World::object_mesh_faces() const { return world_->object_mesh_faces(); }
 double World::object_mesh_max_edge() const { return world_->object_mesh_max_edge(); }
 int World::object_support_spheres() const { return world_->object_support_spheres(); }
+SimulationStatistics World::statistics() const {
+  const bridge::SimulationStatistics s = world_->statistics();
+  return {s.steps, s.realizations, s.error_test_failures, s.convergence_failures, s.restarts, s.contact_evaluations};
+}
 
 }  // namespace wbgrasp::simbody

@@ -4,9 +4,11 @@
 // record_demonstration drives any model of the World concept (concepts/world.hpp) through a
 // DemonstrationStream: every sample_period it interpolates the stream's targets (stream.hpp),
 // turns each arm's palm and elbow targets into arm angles by inverse kinematics (solve_arm_ik,
-// 3.3.1, started from the previous solution so the arm moves continuously) and gives them to the
-// arm servos; hand commands go to the grasp controllers (3.3.2). The robot is placed once, at the
-// start (reset); after that only the servos move it, and the object moves only by physics.
+// 3.3.1, started from the previous command so the arm moves continuously), moves the command
+// toward them by at most RecordOptions::max_joint_step per joint (limit_joint_step: near the
+// workspace edge a solution can jump) and gives it to the arm servos; hand commands go to the
+// grasp controllers (3.3.2). The robot is placed once, at the start (reset); after that only the
+// servos move it, and the object moves only by physics.
 //
 // At every tick it samples the world: configuration, object pose, contacts, and the parts the
 // object touches. The start state is the first tick (or, if the world reports the object's
@@ -68,6 +70,14 @@ struct RecordOptions {
   double palm_weight = 1.0;
   double elbow_weight = 0.05;  ///< the elbow tracker guides the arm; the palm decides the grasp
   double orientation_weight = 0.01;
+  /// rad per tick: the most any arm joint's command may move in one tick (limit_joint_step);
+  /// 0 or less: no limit. Near the workspace edge the IK from the previous solution can jump
+  /// about 50 degrees in one tick, a step the servos turn into a lurch. 0.05 rad per 10 ms tick
+  /// is 5 rad/s: at the servos' k_p of 10 /s the arm follows it 0.5 rad behind (v / k_p) and
+  /// catches up within about 0.3 s (3 / k_p), so a 50 degree jump becomes a 0.17 s sweep; and it
+  /// is more than twice the fastest joint motion of the shipped template streams (0.02 rad per
+  /// tick), which it leaves unchanged.
+  double max_joint_step = 0.05;
 };
 
 /// What the recording found besides the sequence.
@@ -81,6 +91,7 @@ struct RecordReport {
   double end_lift = 0;                                      ///< m, the object's height gain from the start
   double worst_palm_error = 0;   ///< m, the largest inverse-kinematics palm error of any tick
   double worst_elbow_error = 0;  ///< m, the same for the elbow target
+  int limited_steps = 0;         ///< arm solves the joint step limit cut (RecordOptions::max_joint_step)
   int ticks = 0;
 };
 
@@ -92,7 +103,7 @@ struct Recording {
 
 /// The inverse-kinematics query that tracks one side's targets during a replay (and a live
 /// teleoperation): the targets given, the options' weights, `starts` starts (1: from the previous
-/// solution only, so the arm moves continuously).
+/// command only, so the arm moves continuously; the solution then goes through limit_joint_step).
 [[nodiscard]] inline ArmIkRequest tracking_ik_request(Side side, const ArmTargets& targets,
                                                       const RecordOptions& options, int starts = 1) {
   ArmIkRequest req;
@@ -105,6 +116,18 @@ struct Recording {
   req.orientation_weight = options.orientation_weight;
   req.starts = starts;
   return req;
+}
+
+/// The arm command one tick moves to: from `previous` toward the inverse-kinematics `solution`,
+/// the step scaled down uniformly so that no joint moves more than `max_step` (rad), which keeps
+/// its direction and so the palm's path; `solution` itself when the step is within the limit or
+/// `max_step` is not positive.
+[[nodiscard]] inline ArmVectorTpl<double> limit_joint_step(const ArmVectorTpl<double>& previous,
+                                                           const ArmVectorTpl<double>& solution, double max_step) {
+  const ArmVectorTpl<double> step = solution - previous;
+  const double largest = step.cwiseAbs().maxCoeff();
+  if (!(max_step > 0) || !(largest > max_step)) return solution;
+  return previous + step * (max_step / largest);
 }
 
 namespace detail {
@@ -193,9 +216,17 @@ template <World W>
 
   // ---- start: the arms at the first targets (a full search), the hands open in their preshapes
   Eigen::VectorXd q_cmd = robot.neutral_configuration();
+  // starts > 1 places the arm (no step limit); 1 tracks from the previous command, the step limited
   auto solve = [&](Side side, const ArmTargets& tg, int starts) {
     const ArmIkResult r = solve_arm_ik(robot, data, q_cmd, tracking_ik_request(side, tg, options, starts));
-    robot.set_arm(side, r.angles, q_cmd);
+    if (starts > 1) {
+      robot.set_arm(side, r.angles, q_cmd);
+    } else {
+      const ArmVectorTpl<double> previous = robot.arm_angles(side, q_cmd);
+      const ArmVectorTpl<double> next = limit_joint_step(previous, r.angles, options.max_joint_step);
+      if (next != r.angles) ++report.limited_steps;
+      robot.set_arm(side, next, q_cmd);
+    }
     report.worst_palm_error = std::max(report.worst_palm_error, r.palm_error);
     report.worst_elbow_error = std::max(report.worst_elbow_error, r.elbow_error);
   };

@@ -36,7 +36,8 @@ double JointServo::target_at(double t) const {
 
 double JointServo::torque(double t, double q, double u) const {
   const double v_d = gains.k_p * (target_at(t) - q);
-  double tau = std::clamp(gains.k_v * (v_d - u), -effort, effort);
+  const double demand = gains.k_v * (v_d - u);
+  double tau = smooth && effort > 0 ? effort * std::tanh(demand / effort) : std::clamp(demand, -effort, effort);
   if (limited) {
     // one-sided Hunt-Crossley stop: it only ever pushes back into the range
     if (q > q_max) tau -= std::max(0.0, limit_stiffness * (q - q_max) * (1 + limit_dissipation * u));
@@ -45,9 +46,12 @@ double JointServo::torque(double t, double q, double u) const {
   return tau;
 }
 
-HandController::HandController(const HandSpec& spec, std::vector<int> joint_of_entry)
-    : spec_(spec), joint_of_entry_(std::move(joint_of_entry)) {
+HandController::HandController(const HandSpec& spec, std::vector<int> joint_of_entry,
+                               std::vector<std::vector<int>> distal_links)
+    : spec_(spec), joint_of_entry_(std::move(joint_of_entry)), distal_links_(std::move(distal_links)) {
   const int n = static_cast<int>(spec_.links.size());
+  if (static_cast<int>(distal_links_.size()) != n)
+    throw std::invalid_argument("HandController: one list of distal links per hand link (" + std::to_string(n) + ")");
   if (spec_.open.size() != n || spec_.closed.size() != n)
     throw std::invalid_argument("HandSpec: open and closed need one angle per hand link (" + std::to_string(n) + ")");
   if (!(spec_.close_rate > 0)) throw std::invalid_argument("HandSpec: close_rate must be positive");
@@ -70,6 +74,7 @@ HandController::HandController(const HandSpec& spec, std::vector<int> joint_of_e
     finger_entries_.push_back(std::move(entries));
   }
   modes_.assign(n, JointMode::idle);
+  goal_time_.assign(n, -1.0);
   phases_.assign(spec_.fingers.size(), FingerPhase::idle);
   finger_forces_.assign(spec_.fingers.size(), 0.0);
 }
@@ -77,6 +82,7 @@ HandController::HandController(const HandSpec& spec, std::vector<int> joint_of_e
 void HandController::stop() {
   grasping_ = false;
   std::fill(modes_.begin(), modes_.end(), JointMode::idle);
+  std::fill(goal_time_.begin(), goal_time_.end(), -1.0);
   std::fill(phases_.begin(), phases_.end(), FingerPhase::idle);
   std::fill(finger_forces_.begin(), finger_forces_.end(), 0.0);
 }
@@ -130,15 +136,27 @@ bool HandController::update(const HandInputs& in, std::vector<JointServo>& servo
     modes_[e] = JointMode::held;
     jumped = true;
   };
-  // joints that reached the closed angles are done
+  // joints that reached the closed angles are done: the target there and the joint within
+  // kDoneTolerance of it (a soft servo lags its target, and a joint still on its way may yet
+  // touch), or the target there for kDoneWait (the joint is blocked short of it)
+  constexpr double kDoneTolerance = 0.01, kDoneWait = 0.5;  // rad, s
   for (std::size_t e = 0; e < modes_.size(); ++e) {
-    const JointTarget& target = servos[joint_of_entry_[e]].target;
-    if (modes_[e] == JointMode::curling && target.at(in.t) == target.goal) modes_[e] = JointMode::done;
+    if (modes_[e] != JointMode::curling) continue;
+    const int j = joint_of_entry_[e];
+    const JointTarget& target = servos[j].target;
+    if (target.at(in.t) != target.goal) continue;
+    if (goal_time_[e] < 0) goal_time_[e] = in.t;
+    if (std::abs(q[j] - servos[j].target_at(in.t)) < kDoneTolerance || in.t - goal_time_[e] >= kDoneWait)
+      modes_[e] = JointMode::done;
   }
-  // hand joints in no finger stop when their link touches
-  for (std::size_t e = 0; e < modes_.size(); ++e)
-    if (finger_of_entry_[e] < 0 && modes_[e] == JointMode::curling && touches(static_cast<int>(e)))
+  // hand joints in no finger (the thumb's base joints, whose links have no spheres) stop when
+  // their link or a link distal to them touches
+  for (std::size_t e = 0; e < modes_.size(); ++e) {
+    if (finger_of_entry_[e] >= 0 || modes_[e] != JointMode::curling) continue;
+    const auto& distal = distal_links_[e];
+    if (std::any_of(distal.begin(), distal.end(), [&](int link) { return (*in.link_touches)[link] != 0; }))
       hold_here(static_cast<int>(e));
+  }
 
   for (int f = 0; f < static_cast<int>(finger_entries_.size()); ++f) {
     const std::vector<int>& es = finger_entries_[f];

@@ -30,6 +30,9 @@ struct JointServo {
   bool limited = false;  ///< false when the spec's q_min >= q_max (no limits given)
   double effort = 0;     ///< N m
   ServoGains gains;
+  /// tau = effort tanh(k_v (v_d - u) / effort) instead of the clamp: the same slope at zero,
+  /// smooth where it saturates (the hands' joints, WorldSettings::hand_saturation_speed).
+  bool smooth = false;
   double limit_stiffness = 0;    ///< N m/rad
   double limit_dissipation = 0;  ///< s/rad
   JointTarget target;
@@ -51,8 +54,9 @@ struct HandInputs {
 /// The hand grasp controller of 3.3.2 for one hand. It drives the hand's servo targets.
 class HandController {
  public:
-  /// `joint_of_entry`: the q index of each entry of spec.links.
-  HandController(const HandSpec& spec, std::vector<int> joint_of_entry);
+  /// `joint_of_entry`: the q index of each entry of spec.links; `distal_links`: per entry, its link
+  /// and every link distal to it (a joint in no finger stops when any of them touches).
+  HandController(const HandSpec& spec, std::vector<int> joint_of_entry, std::vector<std::vector<int>> distal_links);
 
   void preshape(double t, std::vector<JointServo>& servos);
   void grasp(double t, GraspForce level, std::vector<JointServo>& servos);
@@ -84,9 +88,11 @@ class HandController {
 
   HandSpec spec_;
   std::vector<int> joint_of_entry_;
+  std::vector<std::vector<int>> distal_links_;    ///< per entry
   std::vector<std::vector<int>> finger_entries_;  ///< per finger, the spec entries of its links, base first
   std::vector<int> finger_of_entry_;              ///< -1 for hand joints in no finger
   std::vector<JointMode> modes_;                  ///< per entry
+  std::vector<double> goal_time_;                 ///< per entry: when its target reached the closed angle (-1: not yet)
   std::vector<FingerPhase> phases_;
   std::vector<double> finger_forces_;
   bool grasping_ = false;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "analytic_contact.hpp"
 #include "control.hpp"
 #include "world_backend.hpp"
 
@@ -111,6 +112,9 @@ struct World::Impl {
   std::vector<SurfaceOwner> owners;  // by ContactSurfaceIndex
 
   std::unique_ptr<CPodesIntegrator> integ;
+  /// ContactModel::analytic: the contact element (owned by the force subsystem); null for mesh.
+  const detail::AnalyticContact* analytic = nullptr;
+  long restarts = 0;
 
   // servo and hands (3.3)
   std::vector<detail::JointServo> servos;  // by q index
@@ -209,6 +213,66 @@ struct World::Impl {
     for (const auto& [ordinal, owner] : surfaces) added.push_back({mb.getMobilizedBodyIndex(), ordinal, owner});
   }
 
+  // ---- ContactModel::analytic: what the contact element needs
+  std::vector<detail::ContactLink> contact_links;
+  std::vector<detail::ContactSolid> contact_fixtures;
+
+  /// Throws for a primitive no contact model can take (the mesh path checks as it meshes).
+  static void check_primitives(const ObjectSpec& shape) {
+    for (const PrimitiveSpec& p : shape.primitives) {
+      const bool ok = p.kind == PrimitiveKind::sphere ? p.radius > 0
+                      : p.kind == PrimitiveKind::box  ? p.half_extents.minCoeff() > 0
+                                                      : p.radius > 0 && p.half_length > 0;
+      if (!ok) throw std::invalid_argument("object primitive: its dimensions must be positive");
+    }
+  }
+
+  detail::ContactLink contact_link(const MobilizedBody& mb, int i, bool immovable) {
+    const LinkSpec& L = robot.links[i];
+    detail::ContactLink c;
+    c.body = mb;
+    c.link = i;
+    c.body_part = L.body_part;
+    c.spheres = L.spheres;
+    c.immovable = immovable;
+    c.first_sphere = contact_links.empty()
+                         ? 0
+                         : contact_links.back().first_sphere + static_cast<int>(contact_links.back().spheres.size());
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const ContactSphereSpec& sp : L.spheres) centre += sp.center_L;
+    centre /= static_cast<double>(L.spheres.size());
+    double r = 0;
+    for (const ContactSphereSpec& sp : L.spheres) r = std::max(r, (sp.center_L - centre).norm() + sp.radius);
+    c.bound_center = to_simtk(centre);
+    c.bound_radius = r;
+    return c;
+  }
+
+  /// The contact element, with the link pairs that may collide: not joined (a link and its parent,
+  /// or its nearest ancestor with spheres), not of one group, not both welded to the ground.
+  void add_analytic_contact(const std::vector<std::pair<int, int>>& joined) {
+    std::vector<std::pair<int, int>> pairs;
+    for (int a = 0; a < static_cast<int>(contact_links.size()); ++a)
+      for (int b = a + 1; b < static_cast<int>(contact_links.size()); ++b) {
+        const int i = contact_links[a].link, j = contact_links[b].link;
+        const LinkSpec &Li = robot.links[i], &Lj = robot.links[j];
+        if (Li.group >= 0 && Li.group == Lj.group) continue;
+        if (contact_links[a].immovable && contact_links[b].immovable) continue;
+        const bool is_joined = std::any_of(joined.begin(), joined.end(), [&](const std::pair<int, int>& p) {
+          return (p.first == i && p.second == j) || (p.first == j && p.second == i);
+        });
+        if (!is_joined) pairs.push_back({a, b});
+      }
+    detail::ContactSolid solid;
+    if (has_object) solid = detail::make_contact_solid(object_body, object, settings.analytic.rim_bump);
+    support_spheres = 0;
+    auto* element = new detail::AnalyticContact(forces, settings.analytic, contact_links, std::move(pairs), has_object,
+                                                std::move(solid), contact_fixtures, table_body);
+    Force::Custom(forces, element);
+    analytic = element;
+    support_spheres = element->object_support_points();
+  }
+
   void build() {
     const ContactMaterial object_mat = material(settings.object_material);
     const ContactMaterial robot_mat = material(settings.robot_material);
@@ -223,6 +287,7 @@ struct World::Impl {
     // With support points (TableContact) the object's meshes skip the table and its support
     // spheres meet nothing but the table: each link shares a second clique of its own with them,
     // and every fixture one with them.
+    const bool mesh = settings.contact_model == ContactModel::mesh;
     const bool supports = settings.table_contact == TableContact::support_points;
     std::vector<ContactCliqueId> link_vs_supports(n);
     for (ContactCliqueId& c : link_vs_supports) c = ContactSurface::createNewContactClique();
@@ -232,14 +297,17 @@ struct World::Impl {
     // ---- table: a half-space on a body that slides along world z, locked at 0 (on) or far below (off)
     {
       Body::Rigid body(MassProperties(1, Vec3(0), UnitInertia(1)));
-      ContactSurface top(ContactGeometry::HalfSpace(), material(settings.table_material));
-      top.joinClique(immovable);
-      if (supports) top.joinClique(mesh_vs_table);
-      for (ContactCliqueId c : link_vs_table) top.joinClique(c);
-      const int ordinal = body.addContactSurface(table_surface_frame(), top);
+      int ordinal = -1;
+      if (mesh) {
+        ContactSurface top(ContactGeometry::HalfSpace(), material(settings.table_material));
+        top.joinClique(immovable);
+        if (supports) top.joinClique(mesh_vs_table);
+        for (ContactCliqueId c : link_vs_table) top.joinClique(c);
+        ordinal = body.addContactSurface(table_surface_frame(), top);
+      }
       const Rotation x_to_z(-Pi / 2, YAxis);  // the slider moves along its frames' x axis
       table_body = MobilizedBody::Slider(matter.Ground(), Transform(x_to_z), body, Transform(x_to_z));
-      record(table_body, {{ordinal, SurfaceOwner{Owner::table, -1, 0}}});
+      if (mesh) record(table_body, {{ordinal, SurfaceOwner{Owner::table, -1, 0}}});
     }
 
     // ---- robot
@@ -247,6 +315,7 @@ struct World::Impl {
     // contact surfaces when the links between have none (the massless links of a multi-axis
     // joint: a shoulder's three axes join the shoulder to the upper arm, whose spheres overlap).
     std::vector<std::vector<ContactCliqueId>> joint_cliques(n);
+    std::vector<std::pair<int, int>> joined;  // (child, parent or nearest ancestor with surfaces)
     std::vector<bool> welded_to_ground(n, false);
     for (int i = 0; i < n; ++i) {
       const LinkSpec& L = robot.links[i];
@@ -260,6 +329,8 @@ struct World::Impl {
         int a = L.parent;
         while (a > 0 && robot.links[a].spheres.empty()) a = robot.links[a].parent;
         if (a != L.parent) joint_cliques[a].push_back(c);
+        joined.push_back({i, L.parent});
+        joined.push_back({i, a});
       }
       welded_to_ground[i] = i == 0 || (L.joint == JointKind::fixed && welded_to_ground[L.parent]);
     }
@@ -287,6 +358,7 @@ struct World::Impl {
       for (int k = 0; k < static_cast<int>(L.spheres.size()); ++k) {
         const ContactSphereSpec& sp = L.spheres[k];
         if (!(sp.radius > 0)) throw std::invalid_argument("robot: link " + L.name + ": sphere radius must be positive");
+        if (!mesh) continue;
         ContactSurface surface(ContactGeometry::Sphere(sp.radius), robot_mat);
         for (ContactCliqueId c : cliques) surface.joinClique(c);
         surfaces.push_back(
@@ -307,6 +379,7 @@ struct World::Impl {
       }
       links.push_back(mb);
       record(mb, surfaces);
+      if (!mesh && !L.spheres.empty()) contact_links.push_back(contact_link(mb, i, welded_to_ground[i]));
     }
 
     // ---- the servos, one per revolute joint
@@ -335,11 +408,16 @@ struct World::Impl {
       if (!(m.mass > 0)) m = MassSpec{1, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()};
       Body::Rigid body(mass_properties(m));
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
-      add_primitives(body, fx.shape, object_mat,
-                     {immovable, fixture_vs_supports, ContactSurface::createNewContactClique()}, Owner::fixture, f,
-                     false, surfaces);
+      if (mesh)
+        add_primitives(body, fx.shape, object_mat,
+                       {immovable, fixture_vs_supports, ContactSurface::createNewContactClique()}, Owner::fixture, f,
+                       false, surfaces);
+      else
+        check_primitives(fx.shape);
       fixtures.push_back(MobilizedBody::Weld(matter.Ground(), to_simtk(fx.X_WF), body, Transform()));
       record(fixtures.back(), surfaces);
+      if (!mesh)
+        contact_fixtures.push_back(detail::make_contact_solid(fixtures.back(), fx.shape, settings.analytic.rim_bump));
     }
 
     // ---- the object, a free body
@@ -348,19 +426,23 @@ struct World::Impl {
       Body::Rigid body(mass_properties(object.mass));
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
       std::vector<ContactCliqueId> cliques{ContactSurface::createNewContactClique()};
-      if (supports) {
+      if (!mesh) {
+        check_primitives(object);
+      } else if (supports) {
         cliques.push_back(mesh_vs_table);
         std::vector<ContactCliqueId> support_cliques = link_vs_supports;
         support_cliques.push_back(fixture_vs_supports);
         add_supports(body, object, support_cliques, surfaces);
       }
       // spheres are analytic against the table either way: with supports they stay out of mesh_vs_table
-      add_primitives(body, object, object_mat, cliques, Owner::object, 0, true, surfaces,
-                     supports ? &mesh_vs_table : nullptr);
+      if (mesh)
+        add_primitives(body, object, object_mat, cliques, Owner::object, 0, true, surfaces,
+                       supports ? &mesh_vs_table : nullptr);
       object_body = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
       has_object = true;
       record(object_body, surfaces);
     }
+    if (!mesh) add_analytic_contact(joined);
 
     // No body frames or joint axes when a viewer draws the world (visualizer.cpp draws the
     // contact surfaces); affects nothing else.
@@ -375,6 +457,7 @@ struct World::Impl {
     integ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
     integ->setAccuracy(settings.accuracy);
     integ->setInternalStepLimit(settings.internal_step_limit);
+    if (settings.max_step > 0) integ->setMaximumStepSize(settings.max_step);
     // every internal step comes back to step_to, which reads the contacts of the realized state
     // there for free (an interpolated state would need a fresh contact search: about 1 ms for a
     // box on the table)
@@ -390,7 +473,13 @@ struct World::Impl {
     edit(s);
     s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
     integ->initialize(s);
+    ++restarts;
   }
+
+  /// After a change of the servo targets that keeps every target continuous in time (a ramp from
+  /// where it is): the integrator goes on without a restart, its state's forces recomputed. A
+  /// restart costs CPodes a new Jacobian (one evaluation per state) and a first-order start.
+  void refresh() { integ->updAdvancedState().invalidateAllCacheAtOrAbove(Stage::Dynamics); }
 
   bool controllers_active() const {
     return std::any_of(hands.begin(), hands.end(), [](const detail::HandController& h) { return h.active(); });
@@ -422,7 +511,16 @@ struct World::Impl {
     const double t = s.getTime();
     std::fill(link_touches.begin(), link_touches.end(), 0);
     std::vector<PartId> now;
-    {
+    std::vector<ContactRecord> records;  // analytic: every contact now
+    if (analytic) {
+      records = analytic->records(realized(Stage::Velocity));
+      for (const ContactRecord& r : records) {
+        const PartId part = part_of(r);
+        if (part.kind == ContactKind::other) continue;
+        if (r.kind == ContactKind::object_link) link_touches[r.link] = 1;
+        now.push_back(part);
+      }
+    } else {
       const ContactSnapshot& snap = tracker.getActiveContacts(s);
       for (int c = 0; c < snap.getNumContacts(); ++c) {
         const Contact& ct = snap.getContact(c);
@@ -436,6 +534,7 @@ struct World::Impl {
     std::sort(now.begin(), now.end(), part_less);
     now.erase(std::unique(now.begin(), now.end(), part_equal), now.end());
     // both lists sorted: a merge finds what was gained and lost
+    const std::size_t events_before = events.size();
     std::size_t i = 0, k = 0;
     while (i < touching.size() || k < now.size()) {
       if (k == now.size() || (i < touching.size() && part_less(touching[i], now[k]))) {
@@ -448,30 +547,44 @@ struct World::Impl {
       }
     }
     touching = std::move(now);
+    // A part gained or lost changes the contact forces' structure: CPodes' Jacobian from before is
+    // stale, and a stale stiff one lets the Newton iteration accept tiny corrections (an object
+    // that leaves the table then floats on at its last speed). The restart builds a new one.
+    const bool changed = analytic && events.size() != events_before;
 
-    if (!controllers_active()) return;
+    if (!controllers_active()) {
+      if (changed) restart([](State&) {});
+      return;
+    }
     const bool forces = std::any_of(hands.begin(), hands.end(), [](const auto& h) { return h.needs_forces(); });
-    if (forces) read_link_forces();
+    if (forces) read_link_forces(analytic ? records : read_contacts());
     std::vector<double> q(num_q);
     for (const detail::JointServo& j : servos) q[q_of_link[j.link]] = links[j.link].getOneQ(s, MobilizerQIndex(0));
     detail::HandInputs in{t, &q, &link_touches, forces ? &link_forces : nullptr};
     bool jumped = false;
     for (detail::HandController& h : hands) jumped = h.update(in, servos) || jumped;
-    if (jumped) restart([](State&) {});
+    if (jumped || changed) restart([](State&) {});
   }
 
-  /// Per link, |force| summed over its contacts with the object, now.
-  void read_link_forces() {
+  /// Per link, the normal component of the force of its contacts with the object, summed, now:
+  /// the grip force a finger regulates (friction does not squeeze).
+  void read_link_forces(const std::vector<ContactRecord>& records) {
     std::fill(link_forces.begin(), link_forces.end(), 0.0);
-    const State& s = realized(Stage::Dynamics);
-    const ContactSnapshot& snap = tracker.getActiveContacts(s);
-    for (int i = 0; i < contact.getNumContactForces(s); ++i) {
-      const ContactForce& f = contact.getContactForce(s, i);
-      const Contact& ct = snap.getContactById(f.getContactId());
-      if (ct.isEmpty()) continue;
-      int link = -1;
-      object_part(owners[ct.getSurface1()], owners[ct.getSurface2()], &link);
-      if (link >= 0) link_forces[link] += f.getForceOnSurface2()[1].norm();
+    for (const ContactRecord& r : records)
+      if (r.kind == ContactKind::object_link) link_forces[r.link] += std::max(0.0, -r.f_W.dot(r.n_W));
+  }
+
+  /// The part a contact record's object touches (kind other: the record is not the object's).
+  static PartId part_of(const ContactRecord& r) {
+    switch (r.kind) {
+      case ContactKind::object_table:
+        return {r.kind, -1};
+      case ContactKind::object_link:
+        return {r.kind, r.body_part};
+      case ContactKind::object_fixture:
+        return {r.kind, r.fixture};
+      default:
+        return {};
     }
   }
 
@@ -497,6 +610,7 @@ struct World::Impl {
 
   std::vector<ContactRecord> read_contacts() const {
     const State& s = realized(Stage::Velocity);
+    if (analytic) return analytic->records(s);
     std::vector<ContactRecord> out;
     const ContactSnapshot& snap = tracker.getActiveContacts(s);
     for (int c = 0; c < snap.getNumContacts(); ++c) {
@@ -659,14 +773,25 @@ int World::step_to(double t_end) {
   // loop until there, but not forever. stepTo returns after every internal step, and the contacts
   // are sampled there. While a grasp controller acts the integrator also stops on the grid k dt
   // of simulated time, never stepping past it (the controller changes its targets there).
-  int stalled = 0;
+  int stalled = 0, retries = 0;
   while (w.integ->getTime() < t_end) {
     Integrator& integ = *w.integ;
     const double before = integ.getTime();
     const bool active = w.controllers_active();
     double t_next = t_end;
     if (active && dt > 0) t_next = std::min(t_end, (std::floor(before / dt + 1e-9) + 1) * dt);
-    integ.stepTo(t_next, active ? t_next : Infinity);
+    // never past t_next: a state interpolated back from a step beyond it carries that step's
+    // friction anchors, and at rest CPodes' steps grow until one spans seconds
+    try {
+      integ.stepTo(t_next, t_next);
+    } catch (const std::exception&) {
+      // CPodes gave up (its error test failed down to its smallest step). Once per interval, start
+      // it again from the last accepted state: a first-order start with a fresh Jacobian gets past
+      // what a stale Jacobian and a high order could not. A second failure is the caller's.
+      if (++retries > 1) throw;
+      w.restart([](State&) {});
+      continue;
+    }
     w.sample();
     stalled = integ.getTime() > before ? 0 : stalled + 1;
     if (stalled > 10)
@@ -742,7 +867,10 @@ void World::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd
     else
       target.hold(v, t);
   }
-  impl_->restart([](State&) {});
+  if (seconds > 0)
+    impl_->refresh();
+  else
+    impl_->restart([](State&) {});
 }
 
 void World::set_joint_target(int joint, double q_d) {
@@ -762,7 +890,7 @@ void World::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
     else
       target.hold(q_d[j], t);
   }
-  impl_->restart([](State&) {});
+  impl_->refresh();
 }
 
 Eigen::VectorXd World::joint_targets() const {
@@ -805,7 +933,25 @@ int World::add_hand(const HandSpec& hand) {
       throw std::invalid_argument("World::add_hand: link " + std::to_string(link) + " is not on a revolute joint");
     joints.push_back(impl_->q_of_link[link]);
   }
-  impl_->hands.emplace_back(hand, std::move(joints));
+  // per hand link: itself and its descendants (parents come before children)
+  const int n = num_links();
+  std::vector<std::vector<int>> distal;
+  for (int link : hand.links) {
+    std::vector<char> below(n, 0);
+    below[link] = 1;
+    std::vector<int> list{link};
+    for (int i = link + 1; i < n; ++i)
+      if (impl_->robot.links[i].parent >= 0 && below[impl_->robot.links[i].parent]) below[i] = 1, list.push_back(i);
+    distal.push_back(std::move(list));
+  }
+  // the hand's servos: soft and smoothly saturating (WorldSettings::hand_saturation_speed)
+  for (int j : joints) {
+    detail::JointServo& servo = impl_->servos[j];
+    servo.gains.k_v = servo.effort / impl_->settings.hand_saturation_speed;
+    servo.smooth = true;
+  }
+  impl_->hands.emplace_back(hand, std::move(joints), std::move(distal));
+  impl_->restart([](State&) {});
   return static_cast<int>(impl_->hands.size()) - 1;
 }
 
@@ -816,12 +962,12 @@ void World::preshape(int hand) {
 
 void World::grasp(int hand, GraspForce level) {
   impl_->hands.at(hand).grasp(time(), level, impl_->servos);
-  impl_->restart([](State&) {});
+  impl_->refresh();  // every target ramps from where it is
 }
 
 void World::release(int hand) {
   impl_->hands.at(hand).release(time(), impl_->servos);
-  impl_->restart([](State&) {});
+  impl_->refresh();  // every target ramps from where it is
 }
 
 void World::set_hand_shape(int hand, const Eigen::VectorXd& open, const Eigen::VectorXd& closed) {
@@ -849,20 +995,8 @@ std::vector<PartTouch> World::touching_parts() const {
   std::vector<PartTouch> out;
   std::vector<Eigen::Vector3d> sums;
   for (const ContactRecord& c : contacts()) {
-    PartId part;
-    switch (c.kind) {
-      case ContactKind::object_table:
-        part = {c.kind, -1};
-        break;
-      case ContactKind::object_link:
-        part = {c.kind, c.body_part};
-        break;
-      case ContactKind::object_fixture:
-        part = {c.kind, c.fixture};
-        break;
-      default:
-        continue;
-    }
+    const PartId part = Impl::part_of(c);
+    if (part.kind == ContactKind::other) continue;
     std::size_t k = 0;
     while (k < out.size() && !part_equal(out[k].part, part)) ++k;
     if (k == out.size()) {
@@ -880,5 +1014,17 @@ std::vector<PartTouch> World::touching_parts() const {
 int World::object_mesh_faces() const { return impl_->object_faces; }
 double World::object_mesh_max_edge() const { return impl_->object_max_edge; }
 int World::object_support_spheres() const { return impl_->support_spheres; }
+
+SimulationStatistics World::statistics() const {
+  const Integrator& integ = *impl_->integ;
+  SimulationStatistics s;
+  s.steps = integ.getNumStepsTaken();
+  s.realizations = integ.getNumRealizations();
+  s.error_test_failures = integ.getNumErrorTestFailures();
+  s.convergence_failures = integ.getNumConvergenceTestFailures();
+  s.restarts = impl_->restarts;
+  s.contact_evaluations = impl_->analytic ? impl_->analytic->evaluations() : 0;
+  return s;
+}
 
 }  // namespace wbgrasp::simbody::bridge

@@ -7,11 +7,23 @@
 
 namespace wbgrasp::simbody {
 
-/// The switches and numbers of a world that users set; the rest are FINDINGS.md's measured values.
+/// How the world computes contact.
+enum class ContactModel {
+  /// Closed-form sphere-primitive, sphere-sphere and support-point contact in one force element,
+  /// Hunt-Crossley normal force and anchored (sticking) friction: the default.
+  analytic,
+  /// Simbody's own compliant contact with the object's boxes and cylinders as triangle meshes: the
+  /// slow reference the analytic contact is checked against.
+  mesh
+};
+
+/// The switches and numbers of a world that users set; the rest are the adapter's measured defaults.
 struct WorldOptions {
+  ContactModel contact = ContactModel::analytic;
   bool gravity = true;
   bool table = true;
-  double friction = 0.75;             ///< static, every contact (3.2.1)
+  double friction = 0.75;  ///< static, every contact (3.2.1)
+  // ---- ContactModel::mesh only
   double transition_velocity = 1e-4;  ///< m/s: Simbody's default 0.01 lets loaded contacts creep
   double max_mesh_edge = 0.002;       ///< m, longest triangle edge of the object's meshes
   /// The object meets the table through support spheres at its box corners and cylinder rims

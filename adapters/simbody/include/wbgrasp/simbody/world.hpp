@@ -88,6 +88,17 @@ struct ContactEvent {
   PartId part;
 };
 
+/// What the integrator did since the world was built: counts, which do not depend on the machine's
+/// load (mirrors bridge::SimulationStatistics).
+struct SimulationStatistics {
+  long steps = 0;                 ///< integrator steps taken
+  long realizations = 0;          ///< evaluations of the equations of motion (Jacobian columns included)
+  long error_test_failures = 0;   ///< steps retried with a smaller step
+  long convergence_failures = 0;  ///< Newton iterations that did not converge
+  long restarts = 0;              ///< integrator restarts (a target jumped, a part touched or let go)
+  long contact_evaluations = 0;   ///< passes of the analytic contact force (0 with mesh contact)
+};
+
 /// The robot, one object, the table and any fixtures as one Simbody system with its integrator.
 /// A System/State pair behind one handle: const members read the current state; reset, the
 /// switches and step_to change it.
@@ -183,6 +194,7 @@ class World {
   [[nodiscard]] double object_mesh_max_edge() const;  ///< their longest edge, m
   /// Spheres at the object's box corners and cylinder rims that meet the table (bridge::TableContact).
   [[nodiscard]] int object_support_spheres() const;
+  [[nodiscard]] SimulationStatistics statistics() const;
 
  private:
   std::unique_ptr<bridge::World> world_;
