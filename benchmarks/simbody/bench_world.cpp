@@ -1,7 +1,10 @@
 // Real-time factors of the simulated world (thesis ch. 3) with the shipped humanoid at its table:
-// (a) an object at rest, (b) one hand closing on a cylinder, (c) two hands lifting a box. The
-// counter real_time_factor is simulated seconds per wall second (>= 1: faster than real time).
-// (b) and (c) time the phases of the physics tests' own scenarios (tests/simbody/scenario_*.hpp).
+// (a) an object at rest, (b) one hand closing on a cylinder, (c) two hands lifting a box, (d) each
+// template's demonstration replayed, (e) building the world. The counter real_time_factor is
+// simulated seconds per wall second (>= 1: faster than real time); `realizations` counts the
+// integrator's evaluations, which do not depend on the machine's load. (b) and (c) time the phases
+// of the physics tests' own scenarios (tests/simbody/scenario_*.hpp). The argument `contact` is 0
+// for the analytic contact (the default world) and 1 for the mesh reference, side by side.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -10,8 +13,12 @@
 #include "fixtures.hpp"
 #include "simbody/scenario_palm_grasp.hpp"
 #include "simbody/scenario_two_hand_lift.hpp"
+#include "wbgrasp/demonstration/record_demonstration.hpp"
 #include "wbgrasp/geometry.hpp"
+#include "wbgrasp/geometry/random_objects.hpp"
+#include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/robot_json.hpp"
+#include "wbgrasp/io/stream_json.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
 namespace {
@@ -19,6 +26,21 @@ namespace {
 using namespace wbgrasp;
 
 using bench::humanoid;
+
+simbody::WorldOptions world_options(std::int64_t contact) {
+  simbody::WorldOptions o;
+  o.contact = contact == 0 ? simbody::ContactModel::analytic : simbody::ContactModel::mesh;
+  return o;
+}
+const char* contact_name(std::int64_t contact) { return contact == 0 ? "analytic" : "mesh"; }
+
+std::filesystem::path data_dir() { return std::filesystem::path(__FILE__).parent_path() / "../../examples/data"; }
+
+void report_statistics(benchmark::State& state, const simbody::SimulationStatistics& s) {
+  state.counters["realizations"] = static_cast<double>(s.realizations);
+  state.counters["steps"] = static_cast<double>(s.steps);
+  state.counters["restarts"] = static_cast<double>(s.restarts);
+}
 
 PlacedObject resting_object(int which) {
   ObjectModel m;
@@ -90,9 +112,11 @@ BENCHMARK(BM_WorldAtRest)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRea
 /// test's scenario (tests/simbody/humanoid_palm_grasp_test.cpp). The approach is not timed.
 void BM_HandClosesOnCylinder(benchmark::State& state) {
   RealTimeFactor close, lift, both;
+  test::PalmGraspOptions options;
+  options.world = world_options(state.range(0));
   for (auto _ : state) {
     state.PauseTiming();
-    test::PalmGraspScenario sc(humanoid());
+    test::PalmGraspScenario sc(humanoid(), options);
     sc.approach();
     state.ResumeTiming();
     const test::PhaseTiming c = sc.close();
@@ -102,22 +126,25 @@ void BM_HandClosesOnCylinder(benchmark::State& state) {
     lift.add(l.simulated_seconds(), l.wall_seconds);
     both.add(c.simulated_seconds() + l.simulated_seconds(), c.wall_seconds + l.wall_seconds);
     state.counters["lift_m"] = sc.object_height_gain();
+    report_statistics(state, sc.world().simulation().statistics());
     state.ResumeTiming();
   }
   both.report(state);
   state.counters["close_real_time_factor"] = close.value();
   state.counters["lift_real_time_factor"] = lift.value();
+  state.SetLabel(contact_name(state.range(0)));
 }
-BENCHMARK(BM_HandClosesOnCylinder)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_HandClosesOnCylinder)->ArgName("contact")->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 /// (c) Two hands lift a 1 kg box from its sides: the squeeze and the lift of the physics test's
-/// scenario (tests/simbody/humanoid_arms_test.cpp), the library's default 2 mm meshes. The approach
-/// is not timed.
+/// scenario (tests/simbody/humanoid_arms_test.cpp). The approach is not timed.
 void BM_TwoHandsLiftBox(benchmark::State& state) {
   RealTimeFactor squeeze, lift, both;
+  test::TwoHandLiftOptions options;
+  options.world = world_options(state.range(0));
   for (auto _ : state) {
     state.PauseTiming();
-    test::TwoHandLiftScenario sc(humanoid());
+    test::TwoHandLiftScenario sc(humanoid(), options);
     sc.approach();
     state.ResumeTiming();
     sc.squeeze();
@@ -134,7 +161,79 @@ void BM_TwoHandsLiftBox(benchmark::State& state) {
   both.report(state);
   state.counters["squeeze_real_time_factor"] = squeeze.value();
   state.counters["lift_real_time_factor"] = lift.value();
+  state.SetLabel(contact_name(state.range(0)));
 }
-BENCHMARK(BM_TwoHandsLiftBox)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_TwoHandsLiftBox)->ArgName("contact")->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+/// (d) A template's demonstration stream replayed as `demo record` does (record_demonstration),
+/// world built and placed outside the timing. Arguments: template 1-7, contact. The mesh reference
+/// runs for the palm-top template only (its seven replays would take most of an hour).
+void BM_TemplateReplay(benchmark::State& state) {
+  static const char* names[] = {"1-precision-top", "2-precision-side", "3-palm-top", "4-palm-side",
+                                "5-two-hand",      "6-over-shoulder",  "7-under-arm"};
+  const std::string name = names[state.range(0) - 1];
+  const DemonstrationStream stream = io::read_stream(data_dir() / "templates" / (name + ".stream.json")).value();
+  const PlacedObject object =
+      place_on_table(io::read_object(data_dir() / "objects" / "templates" / (name + ".json")).value());
+  RealTimeFactor rtf;
+  bool held = true;
+  for (auto _ : state) {
+    state.PauseTiming();
+    simbody::RobotWorld world(humanoid(), object, world_options(state.range(1)));
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    const Recording r = record_demonstration(humanoid(), world, object, stream);
+    rtf.add(world.time(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    state.PauseTiming();
+    held = held && r.report.held;
+    report_statistics(state, world.simulation().statistics());
+    state.counters["keyframes"] = static_cast<double>(r.sequence.keyframes.size());
+    state.ResumeTiming();
+  }
+  rtf.report(state);
+  state.counters["held"] = held ? 1 : 0;
+  state.SetLabel(name + " " + contact_name(state.range(1)));
+}
+BENCHMARK(BM_TemplateReplay)
+    ->ArgNames({"template", "contact"})
+    ->ArgsProduct({{1, 2, 3, 4, 5, 6, 7}, {0}})
+    ->Args({3, 1})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+/// (e) Building the world (the Simbody system, its contact and integrator) for the largest example
+/// object and the largest of the 100 random objects of seed 1, by bounding-box volume. Arguments:
+/// which (0 example, 1 random), contact.
+PlacedObject largest(int which) {
+  std::vector<ObjectModel> models;
+  if (which == 0) {
+    for (const auto& e : std::filesystem::directory_iterator(data_dir() / "objects" / "examples"))
+      models.push_back(io::read_object(e.path()).value());
+  } else {
+    models = random_objects(RandomObjectSettings{}, 1, 100);
+  }
+  PlacedObject best = place_on_table(models.front());
+  for (const ObjectModel& m : models) {
+    PlacedObject p = place_on_table(m);
+    if (p.box_W.volume() > best.box_W.volume()) best = std::move(p);
+  }
+  return best;
+}
+
+void BM_WorldBuild(benchmark::State& state) {
+  const PlacedObject object = largest(static_cast<int>(state.range(0)));
+  const simbody::WorldOptions options = world_options(state.range(1));
+  for (auto _ : state) {
+    simbody::World world = simbody::make_world(humanoid(), object, options);
+    benchmark::DoNotOptimize(world);
+  }
+  state.SetLabel(object.model.name + " " + contact_name(state.range(1)));
+}
+BENCHMARK(BM_WorldBuild)
+    ->ArgNames({"object", "contact"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

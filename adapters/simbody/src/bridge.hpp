@@ -184,6 +184,11 @@ struct AnalyticContactSettings {
   double friction = 0.75;       ///< one coefficient, static = dynamic (3.2.1)
   double stick_stretch = 1e-4;  ///< m, elastic tangential deflection at the friction limit
   double stick_time = 2.5e-3;   ///< s, tangential damping per tangential stiffness
+  /// The friction force is the spring-damper's up to this fraction of mu f_n, then bends smoothly
+  /// (tanh, continuous slope) to mu f_n: a hard cap's kink made CPodes fail its error test while
+  /// loaded contacts began to slide (palm-top replay: 72,000 evaluations with the hard cap, 47,000
+  /// with 0.8). Below the fraction the anchor keeps the whole stretch: no creep.
+  double stick_fraction = 0.8;
   double rim_bump = 3e-5;       ///< m: a cylinder's rim polygon departs from the circle by at most this
   /// m: surfaces this close count as touching in the contact records and events (with zero force),
   /// so that an object placed on the table touches it from the start.

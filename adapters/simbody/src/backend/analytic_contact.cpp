@@ -325,8 +325,12 @@ bool AnalyticContact::force_of(const State& s, const Touch& t, const Anchors& ol
   Vec3 F_t = -(k_t * stretch + c_t * v_t);
   const double magnitude = F_t.norm(), limit = mu * f_n;
   double scale = 1;  // 1 while sticking; below 1 when the friction limit caps the spring (sliding)
-  if (magnitude > limit) {
-    scale = limit / magnitude;
+  if (magnitude > settings_.stick_fraction * limit) {
+    // linear up to stick_fraction of the limit, then a tanh that meets the limit with a continuous
+    // slope (a hard cap's kink made CPodes fail its error test as loaded contacts began to slide)
+    const double a = settings_.stick_fraction * limit, b = limit - a;
+    const double capped = b > 0 ? a + b * std::tanh((magnitude - a) / b) : limit;
+    scale = capped / magnitude;
     F_t *= scale;
   }
   F_A = -f_n * t.n + F_t;

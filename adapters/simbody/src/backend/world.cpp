@@ -115,6 +115,7 @@ struct World::Impl {
   /// ContactModel::analytic: the contact element (owned by the force subsystem); null for mesh.
   const detail::AnalyticContact* analytic = nullptr;
   long restarts = 0;
+  long steps_before = 0, error_failures_before = 0, convergence_failures_before = 0;  // before the last restart
 
   // servo and hands (3.3)
   std::vector<detail::JointServo> servos;  // by q index
@@ -472,6 +473,10 @@ struct World::Impl {
     State s = integ->getState();
     edit(s);
     s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
+    // CPodesIntegrator's step and failure counts start again at initialize (its realizations do not)
+    steps_before += integ->getNumStepsTaken();
+    error_failures_before += integ->getNumErrorTestFailures();
+    convergence_failures_before += integ->getNumConvergenceTestFailures();
     integ->initialize(s);
     ++restarts;
   }
@@ -767,7 +772,7 @@ bool World::table() const { return impl_->settings.table; }
 
 int World::step_to(double t_end) {
   Impl& w = *impl_;
-  const int steps0 = w.integ->getNumStepsTaken();
+  const long steps0 = w.steps_before + w.integ->getNumStepsTaken();
   const double dt = w.settings.event_interval;
   // stepTo may return early (the first call after initialize reports the start of the interval);
   // loop until there, but not forever. stepTo returns after every internal step, and the contacts
@@ -798,7 +803,7 @@ int World::step_to(double t_end) {
       throw std::runtime_error("World::step_to: the integrator made no progress at t = " + std::to_string(before) +
                                " s (" + integ.getMethodName() + ")");
   }
-  return w.integ->getNumStepsTaken() - steps0;
+  return static_cast<int>(w.steps_before + w.integ->getNumStepsTaken() - steps0);
 }
 
 double World::time() const { return impl_->integ->getTime(); }
@@ -1018,10 +1023,10 @@ int World::object_support_spheres() const { return impl_->support_spheres; }
 SimulationStatistics World::statistics() const {
   const Integrator& integ = *impl_->integ;
   SimulationStatistics s;
-  s.steps = integ.getNumStepsTaken();
+  s.steps = impl_->steps_before + integ.getNumStepsTaken();
   s.realizations = integ.getNumRealizations();
-  s.error_test_failures = integ.getNumErrorTestFailures();
-  s.convergence_failures = integ.getNumConvergenceTestFailures();
+  s.error_test_failures = impl_->error_failures_before + integ.getNumErrorTestFailures();
+  s.convergence_failures = impl_->convergence_failures_before + integ.getNumConvergenceTestFailures();
   s.restarts = impl_->restarts;
   s.contact_evaluations = impl_->analytic ? impl_->analytic->evaluations() : 0;
   return s;
