@@ -225,7 +225,7 @@ void BM_WorldBuild(benchmark::State& state) {
   const PlacedObject object = largest(static_cast<int>(state.range(0)));
   const simbody::WorldOptions options = world_options(state.range(1));
   for (auto _ : state) {
-    simbody::World world = simbody::make_world(humanoid(), object, options);
+    simbody::Simulation world = simbody::make_simulation(humanoid(), object, options);
     benchmark::DoNotOptimize(world);
   }
   state.SetLabel(object.model.name + " " + contact_name(state.range(1)));

@@ -62,7 +62,7 @@ int run_settle(const SettleOptions& opt) {
   simbody::WorldOptions options;
   options.contact = contact_model(opt.contact);
   options.table_support_points = opt.table_contact == "support";
-  simbody::World world = simbody::make_world(robot.value(), placed, options);
+  simbody::Simulation world = simbody::make_simulation(robot.value(), placed, options);
   const auto wall_built = std::chrono::steady_clock::now();
   const RigidTransform<double> X_start = world.object_pose();
   const double dt = 0.01;  // sampling of the object's motion, s

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "test_links.hpp"
-#include "wbgrasp/simbody/world.hpp"
+#include "wbgrasp/simbody/simulation.hpp"
 
 using namespace wbgrasp;
 namespace bridge = wbgrasp::simbody::bridge;
@@ -114,7 +114,7 @@ Eigen::VectorXd configuration(const Eigen::Vector3d& arm, const Eigen::VectorXd&
 }
 
 /// The object's origin in the palm frame.
-V in_palm(const simbody::World& w) {
+V in_palm(const simbody::Simulation& w) {
   const RigidTransform<double> X_WP = w.link_pose(3);
   return X_WP.R.transpose() * (w.object_pose().p - X_WP.p);
 }
@@ -148,7 +148,7 @@ GripResult grip_scenario(const bridge::WorldSettings& settings) {
   const double radius = 0.025, half_length = 0.05;
   const V p_WO(0, 0.35, half_length);
   const double z_wrist = 0.13, lift = 0.10;
-  simbody::World world(g.robot, cylinder(radius, half_length), settings);
+  simbody::Simulation world(g.robot, cylinder(radius, half_length), settings);
   const int hand = world.add_hand(g.hand);
   // finger servos softer than the arm's (full effort at 0.2 rad/s of speed error, not 0.01): a
   // 20 g phalanx under k_v = effort / 0.01 has a time constant of 1e-7 s, and CPodes failed with it
@@ -267,7 +267,7 @@ TEST_CASE("World contact events: a falling ball gains the table when it lands an
   ball.primitives = {p};
   ball.mass.mass = 0.05;
   ball.mass.inertia_com = M3::Identity() * (0.4 * 0.05 * 0.02 * 0.02);
-  simbody::World world({}, ball, {});
+  simbody::Simulation world({}, ball, {});
   const double h = 0.05;  // m of free fall before the ball touches
   world.reset({}, {M3::Identity(), V(0, 0.3, p.radius + h)});
   CHECK(world.contact_events().empty());

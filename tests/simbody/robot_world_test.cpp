@@ -23,7 +23,7 @@ PlacedObject small_box() {
 
 TEST_CASE("make_world: Simbody's body frames equal the core's forward kinematics to 1e-9 m") {
   const RobotModel& robot = test::humanoid();
-  simbody::World world = simbody::make_world(robot, small_box());
+  simbody::Simulation world = simbody::make_simulation(robot, small_box());
   REQUIRE(world.num_links() == robot.link_count());
   REQUIRE(world.num_q() == robot.configuration_size());
   RobotData data(robot);
@@ -48,7 +48,7 @@ TEST_CASE("make_world: Simbody's body frames equal the core's forward kinematics
 
 TEST_CASE("make_world: the object body's frame is the object frame of 3.4.2") {
   const PlacedObject box = small_box();
-  simbody::World world = simbody::make_world(test::humanoid(), box);
+  simbody::Simulation world = simbody::make_simulation(test::humanoid(), box);
   const RigidTransform<double> X_WO = world.object_pose();
   CHECK((X_WO.p - box.com_W()).norm() < 1e-12);
   CHECK((X_WO.R - box.X_WO().R).norm() < 1e-12);

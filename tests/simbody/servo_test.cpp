@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "test_links.hpp"
-#include "wbgrasp/simbody/world.hpp"
+#include "wbgrasp/simbody/simulation.hpp"
 
 using namespace wbgrasp;
 namespace bridge = wbgrasp::simbody::bridge;
@@ -40,7 +40,7 @@ TEST_CASE("World servo: a two-joint arm under gravity reaches and holds its targ
                  x_joint(1, V(0, 0.3, 0), 0.5, V(0, 0.12, 0), 6.0)};
   bridge::WorldSettings settings;
   settings.table = false;
-  simbody::World world(robot, {}, settings);
+  simbody::Simulation world(robot, {}, settings);
   world.reset(Eigen::VectorXd::Zero(2), {});
   const Eigen::Vector2d q_d(0.4, -0.9);
   world.set_joint_targets(q_d);
@@ -72,7 +72,7 @@ TEST_CASE("World servo: a joint at its limit is stopped there even when its targ
   bridge::WorldSettings settings;
   settings.gravity = false;
   settings.table = false;
-  simbody::World world(robot, {}, settings);
+  simbody::Simulation world(robot, {}, settings);
   world.reset(Eigen::VectorXd::Zero(1), {});
   world.set_joint_target(0, 1.0);
   CHECK(world.joint_targets()[0] == doctest::Approx(0.3));  // clamped
@@ -100,7 +100,7 @@ TEST_CASE("World servo: a sphere servoed into a fixed box presses harder the dee
   box.shape.primitives = {p};
   box.X_WF.p = V(0, lever, z_joint - radius - p.half_extents.z());
   settings.fixtures = {box};
-  simbody::World world(robot, {}, settings);
+  simbody::Simulation world(robot, {}, settings);
 
   const std::vector<double> depths{0.1e-3, 0.3e-3, 0.6e-3, 1.0e-3, 1.5e-3, 3e-3, 5e-3, 8e-3, 12e-3};
   std::vector<double> forces;
@@ -140,7 +140,7 @@ TEST_CASE("World servo: 11.3 N m holds 2 kg at 0.5 m and lets 6 kg fall") {
     robot.links = {base_link(), x_joint(0, V::Zero(), load, V(0, length, 0), effort)};
     bridge::WorldSettings settings;
     settings.table = false;
-    simbody::World world(robot, {}, settings);
+    simbody::Simulation world(robot, {}, settings);
     world.reset(Eigen::VectorXd::Zero(1), {});  // horizontal, target horizontal
     double t_past = -1;
     for (int k = 1; k <= 100; ++k) {

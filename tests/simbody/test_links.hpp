@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <numbers>
 
-#include "../../adapters/simbody/src/bridge.hpp"
+#include "wbgrasp/simbody/specs.hpp"
 
 namespace wbgrasp::test {
 

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "test_links.hpp"
-#include "wbgrasp/simbody/world.hpp"
+#include "wbgrasp/simbody/simulation.hpp"
 
 using namespace wbgrasp;
 namespace bridge = wbgrasp::simbody::bridge;
@@ -69,7 +69,7 @@ struct Rest {
   double real_time_factor = 0;  // of the 5 s at rest
   double settle_wall = 0;       // s of wall time spent settling
 };
-Rest rest(simbody::World& world, const RigidTransform<double>& X_WO, double seconds) {
+Rest rest(simbody::Simulation& world, const RigidTransform<double>& X_WO, double seconds) {
   const auto t_settle = std::chrono::steady_clock::now();
   world.reset(Eigen::VectorXd::Zero(world.num_q()), X_WO);
   // The object first sinks into its compliant contacts (a sphere on two cylinders by about 0.3 mm);
@@ -140,7 +140,7 @@ TEST_CASE("World: a box, a lying cylinder and a sphere in a cradle rest on the t
     // the cost grows with that area (an 8 x 6 cm bottom runs at about real time)
     const V half(0.025, 0.02, 0.015);
     const auto t_build = std::chrono::steady_clock::now();
-    simbody::World world({}, box_object(half), settings);
+    simbody::Simulation world({}, box_object(half), settings);
     std::printf("built in %.2f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count());
     CHECK(world.object_mesh_max_edge() <= settings.max_mesh_edge);
     const Rest r = rest(world, pose(rot(V::UnitZ(), 0.3), V(0.05, 0.2, half.z())), 5.0);
@@ -155,7 +155,7 @@ TEST_CASE("World: a box, a lying cylinder and a sphere in a cradle rest on the t
   SUBCASE("lying cylinder") {
     const double radius = 0.03, half_length = 0.06;
     const auto t_build = std::chrono::steady_clock::now();
-    simbody::World world({}, cylinder_object(radius, half_length), settings);
+    simbody::Simulation world({}, cylinder_object(radius, half_length), settings);
     std::printf("built in %.2f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count());
     CHECK(world.object_mesh_max_edge() <= settings.max_mesh_edge);
     // axis along world x
@@ -177,7 +177,7 @@ TEST_CASE("World: a box, a lying cylinder and a sphere in a cradle rest on the t
       settings.fixtures.push_back(f);
     }
     const auto t_build = std::chrono::steady_clock::now();
-    simbody::World world({}, sphere_object(rs), settings);
+    simbody::Simulation world({}, sphere_object(rs), settings);
     std::printf("built in %.2f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count());
     const double z = rc + std::sqrt((rs + rc) * (rs + rc) - gap * gap);
     const Rest r = rest(world, pose(M3::Identity(), V(0, 0.3, z)), 5.0);
@@ -192,7 +192,7 @@ TEST_CASE("World: Simbody's link poses equal the robot contract's forward kinema
   const bridge::RobotSpec robot = test_arm();
   bridge::WorldSettings settings;
   settings.gravity = false;
-  simbody::World world(robot, {}, settings);
+  simbody::Simulation world(robot, {}, settings);
   REQUIRE(world.num_links() == 5);
   REQUIRE(world.num_q() == 3);
   std::mt19937 rng(7);
@@ -214,7 +214,7 @@ TEST_CASE("World: Simbody's link poses equal the robot contract's forward kinema
 TEST_CASE("World::contacts: a box resting on the table carries m g through its table contacts") {
   const V half(0.04, 0.03, 0.02);
   const bridge::ObjectSpec box = box_object(half);
-  simbody::World world({}, box, {});
+  simbody::Simulation world({}, box, {});
   world.reset({}, pose(M3::Identity(), V(0, 0.2, half.z())));
   world.step_to(0.2);
   double fz = 0;
@@ -246,7 +246,7 @@ TEST_CASE("World::contacts: a robot sphere pressed on an object is tagged with i
   robot.links[1].body_part = 3;
   bridge::WorldSettings settings;
   settings.gravity = false;
-  simbody::World world(robot, box_object(half), settings);
+  simbody::Simulation world(robot, box_object(half), settings);
   world.reset(Eigen::VectorXd::Zero(1), pose(M3::Identity(), p_WO));
   bool found = false;
   for (const simbody::ContactRecord& c : world.contacts()) {
@@ -279,7 +279,7 @@ TEST_CASE("World: parent and child never collide, other links and groups as aske
   settings.gravity = false;
   settings.table = false;
   auto pairs = [&](const bridge::RobotSpec& r) {
-    simbody::World world(r, {}, settings);
+    simbody::Simulation world(r, {}, settings);
     world.reset(Eigen::VectorXd::Zero(2), {});
     std::vector<std::pair<int, int>> out;
     for (const simbody::ContactRecord& c : world.contacts())
@@ -299,7 +299,7 @@ TEST_CASE("World: parent and child never collide, other links and groups as aske
 
 TEST_CASE("World::set_table: without the table the object falls, without gravity it floats") {
   const V half(0.03, 0.03, 0.03);
-  simbody::World world({}, box_object(half), {});
+  simbody::Simulation world({}, box_object(half), {});
   world.reset({}, pose(M3::Identity(), V(0, 0.2, half.z())));
   world.set_table(false);
   world.step_to(0.1);
@@ -325,7 +325,7 @@ TEST_CASE("World: objects dropped 5 mm onto the table come to rest where they we
       {"sphere", sphere_object(0.04), M3::Identity(), 0.04}};
   for (const Case& c : cases) {
     CAPTURE(c.name);
-    simbody::World world({}, c.object, {});
+    simbody::Simulation world({}, c.object, {});
     world.reset({}, pose(c.R, V(0, 0.3, c.z + 0.005)));
     double top_speed_after = 0, highest_after = 0;
     for (int k = 1; k <= 100; ++k) {
@@ -354,7 +354,7 @@ TEST_CASE("World: the mesh reference and the analytic contact rest objects at th
   for (const auto& [object, R] : objects) {
     double z[2];
     for (int m = 0; m < 2; ++m) {
-      simbody::World world({}, object, m == 0 ? mesh : bridge::WorldSettings{});
+      simbody::Simulation world({}, object, m == 0 ? mesh : bridge::WorldSettings{});
       const double half_height = object.primitives[0].kind == bridge::PrimitiveKind::box      ? 0.015
                                  : object.primitives[0].kind == bridge::PrimitiveKind::sphere ? 0.03
                                  : R.isIdentity()                                             ? 0.05

@@ -5,7 +5,7 @@
 
 namespace wbgrasp::simbody {
 
-World make_world(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options) {
+Simulation make_simulation(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options) {
   bridge::WorldSettings settings;
   settings.contact_model =
       options.contact == ContactModel::mesh ? bridge::ContactModel::mesh : bridge::ContactModel::analytic;
@@ -20,7 +20,7 @@ World make_world(const RobotModel& robot, const PlacedObject& object, const Worl
   settings.object_material.static_friction = options.friction;
   settings.robot_material.static_friction = options.friction;
   settings.table_material.static_friction = options.friction;
-  World world(detail::to_robot_spec(robot), detail::to_object_spec(object), settings);
+  Simulation world(detail::to_robot_spec(robot), detail::to_object_spec(object), settings);
   world.reset(robot.neutral_configuration(), object.X_WO());
   return world;
 }

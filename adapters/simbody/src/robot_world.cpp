@@ -9,7 +9,7 @@ namespace wbgrasp::simbody {
 
 RobotWorld::RobotWorld(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options,
                        const HandOptions& hands)
-    : robot_(robot), world_(make_world(robot, object, options)) {
+    : robot_(robot), world_(make_simulation(robot, object, options)) {
   for (Side s : both_sides) {
     bridge::HandSpec spec = detail::to_hand_spec(robot_, s, Preshape::flat);
     spec.close_rate = hands.close_rate;

@@ -28,7 +28,7 @@ Vec3<double> viewer_color(BodyPart part) {
   }
 }
 
-Viewer::Viewer(const World& world, const ViewerOptions& options) {
+Viewer::Viewer(const Simulation& world, const ViewerOptions& options) {
   bridge::ViewerSettings s;
   s.title = options.title;
   s.camera_position = options.camera_position;

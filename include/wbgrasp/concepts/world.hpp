@@ -5,7 +5,7 @@
 // object pose, have gravity and the table switched (7.5 lifts keyframes with the table removed),
 // take joint targets for the arm servos (3.3.1) and commands for the hands (3.3.2), be stepped,
 // and report the object's pose and its contacts with the body parts. The Simbody adapter
-// (wbgrasp::simbody::World) is one model; tests of the core may bring small kinematic ones. The
+// (wbgrasp::simbody::RobotWorld) is one model; tests of the core may bring small kinematic ones. The
 // pipeline's results always come from a real simulator.
 #pragma once
 

@@ -60,7 +60,7 @@ class AnalyticContact : public SimTK::Force::Custom::Implementation {
   /// Every contact at a state realized to Velocity, with the force it exerts there (no side
   /// effects). ContactRecord::link and fixture are the caller's indices as given at construction.
   std::vector<ContactRecord> records(const SimTK::State& s) const;
-  /// Support points of the object's boxes and cylinders (bridge::World::object_support_spheres).
+  /// Support points of the object's boxes and cylinders (bridge::SimulationBackend::object_support_spheres).
   int object_support_points() const;
   /// Calls of calcForce since construction (an evaluation count for benchmarks).
   long evaluations() const { return evaluations_; }

@@ -1,4 +1,4 @@
-// C++17 translation unit: Simbody's Visualizer on a World (see ../bridge.hpp for why C++17, and
+// C++17 translation unit: Simbody's Visualizer on a SimulationBackend (see ../bridge.hpp for why C++17, and
 // prototypes/simbody-visualizer/FINDINGS.md for what was measured under Xvfb).
 //
 // Simbody 3.7's visualizer is a child process (fork + exec of simbody-visualizer) fed through a
@@ -140,7 +140,7 @@ struct Viewer::Impl {
   std::atomic<long long> busy_since{0};  // ns, steady clock; 0 when no frame is being sent
   std::atomic<bool> stalled{false};
 
-  Impl(const World& world, const ViewerSettings& s) : scene(detail::scene_handles(world)), settings(s) {
+  Impl(const SimulationBackend& world, const ViewerSettings& s) : scene(detail::scene_handles(world)), settings(s) {
     const char* display = std::getenv("DISPLAY");
     if (display == nullptr || *display == 0)
       throw std::runtime_error("no X display to open the window on (DISPLAY is not set)");
@@ -315,7 +315,7 @@ struct Viewer::Impl {
   }
 };
 
-Viewer::Viewer(const World& world, const ViewerSettings& settings) : impl_(std::make_unique<Impl>(world, settings)) {}
+Viewer::Viewer(const SimulationBackend& world, const ViewerSettings& settings) : impl_(std::make_unique<Impl>(world, settings)) {}
 Viewer::~Viewer() = default;
 
 bool Viewer::draw() { return impl_->draw(); }

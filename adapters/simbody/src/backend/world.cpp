@@ -51,7 +51,7 @@ MassProperties mass_properties(const MassSpec& m) {
 Rotation axis_to_z(const Eigen::Vector3d& axis) { return Rotation(UnitVec3(to_simtk(axis)), ZAxis); }
 
 /// The joint servos of 3.3.1 as one Simbody force element: a torque on every revolute mobility.
-/// The servos' targets live outside the State (the World owns them); whoever changes them
+/// The servos' targets live outside the State (the SimulationBackend owns them); whoever changes them
 /// discontinuously restarts the integrator with the Dynamics cache invalidated.
 class ServoForce : public Force::Custom::Implementation {
  public:
@@ -79,7 +79,7 @@ bool part_less(const PartId& a, const PartId& b) {
 bool part_equal(const PartId& a, const PartId& b) { return a.kind == b.kind && a.id == b.id; }
 }  // namespace
 
-struct World::Impl {
+struct SimulationBackend::Impl {
   RobotSpec robot;
   ObjectSpec object;
   WorldSettings settings;
@@ -702,8 +702,8 @@ struct World::Impl {
 };
 
 namespace detail {
-SceneHandles scene_handles(const World& world) {
-  const World::Impl& w = *world.impl_;
+SceneHandles scene_handles(const SimulationBackend& world) {
+  const SimulationBackend::Impl& w = *world.impl_;
   SceneHandles h;
   h.system = &w.system;
   h.integrator = w.integ.get();
@@ -719,20 +719,20 @@ SceneHandles scene_handles(const World& world) {
 }
 }  // namespace detail
 
-World::World(const RobotSpec& robot, const ObjectSpec& object, const WorldSettings& settings)
+SimulationBackend::SimulationBackend(const RobotSpec& robot, const ObjectSpec& object, const WorldSettings& settings)
     : impl_(std::make_unique<Impl>(robot, object, settings)) {}
-World::~World() = default;
-World::World(World&&) noexcept = default;
-World& World::operator=(World&&) noexcept = default;
+SimulationBackend::~SimulationBackend() = default;
+SimulationBackend::SimulationBackend(SimulationBackend&&) noexcept = default;
+SimulationBackend& SimulationBackend::operator=(SimulationBackend&&) noexcept = default;
 
-int World::num_links() const { return static_cast<int>(impl_->links.size()); }
-bool World::has_object() const { return impl_->has_object; }
-int World::q_index(int link) const { return impl_->q_of_link.at(link); }
-int World::num_q() const { return impl_->num_q; }
+int SimulationBackend::num_links() const { return static_cast<int>(impl_->links.size()); }
+bool SimulationBackend::has_object() const { return impl_->has_object; }
+int SimulationBackend::q_index(int link) const { return impl_->q_of_link.at(link); }
+int SimulationBackend::num_q() const { return impl_->num_q; }
 
-void World::reset(const Eigen::VectorXd& q, const Pose& X_WO) {
+void SimulationBackend::reset(const Eigen::VectorXd& q, const Pose& X_WO) {
   if (q.size() != impl_->num_q)
-    throw std::invalid_argument("World::reset: " + std::to_string(q.size()) + " joint angles for " +
+    throw std::invalid_argument("SimulationBackend::reset: " + std::to_string(q.size()) + " joint angles for " +
                                 std::to_string(impl_->num_q) + " revolute joints");
   Impl& w = *impl_;
   w.restart([&](State& s) {
@@ -752,7 +752,7 @@ void World::reset(const Eigen::VectorXd& q, const Pose& X_WO) {
   w.sample();
 }
 
-void World::set_gravity(bool on) {
+void SimulationBackend::set_gravity(bool on) {
   impl_->settings.gravity = on;
   impl_->restart([&](State& s) {
     if (on)
@@ -762,15 +762,15 @@ void World::set_gravity(bool on) {
   });
 }
 
-void World::set_table(bool on) {
+void SimulationBackend::set_table(bool on) {
   impl_->settings.table = on;
   impl_->restart([&](State& s) { impl_->table_body.lockAt(s, on ? 0.0 : kTableAway); });
 }
 
-bool World::gravity() const { return impl_->settings.gravity; }
-bool World::table() const { return impl_->settings.table; }
+bool SimulationBackend::gravity() const { return impl_->settings.gravity; }
+bool SimulationBackend::table() const { return impl_->settings.table; }
 
-int World::step_to(double t_end) {
+int SimulationBackend::step_to(double t_end) {
   Impl& w = *impl_;
   const long steps0 = w.steps_before + w.integ->getNumStepsTaken();
   const double dt = w.settings.event_interval;
@@ -800,15 +800,15 @@ int World::step_to(double t_end) {
     w.sample();
     stalled = integ.getTime() > before ? 0 : stalled + 1;
     if (stalled > 10)
-      throw std::runtime_error("World::step_to: the integrator made no progress at t = " + std::to_string(before) +
+      throw std::runtime_error("SimulationBackend::step_to: the integrator made no progress at t = " + std::to_string(before) +
                                " s (" + integ.getMethodName() + ")");
   }
   return static_cast<int>(w.steps_before + w.integ->getNumStepsTaken() - steps0);
 }
 
-double World::time() const { return impl_->integ->getTime(); }
+double SimulationBackend::time() const { return impl_->integ->getTime(); }
 
-Eigen::VectorXd World::q() const {
+Eigen::VectorXd SimulationBackend::q() const {
   const State& s = impl_->integ->getState();
   Eigen::VectorXd q(impl_->num_q);
   for (int i = 0; i < num_links(); ++i)
@@ -816,26 +816,26 @@ Eigen::VectorXd World::q() const {
   return q;
 }
 
-Pose World::link_pose(int link) const {
+Pose SimulationBackend::link_pose(int link) const {
   return from_simtk(impl_->links.at(link).getBodyTransform(impl_->realized(Stage::Position)));
 }
 
-Pose World::object_pose() const {
+Pose SimulationBackend::object_pose() const {
   if (!impl_->has_object) return {};
   return from_simtk(impl_->object_body.getBodyTransform(impl_->realized(Stage::Position)));
 }
 
-Eigen::Vector3d World::object_angular_velocity() const {
+Eigen::Vector3d SimulationBackend::object_angular_velocity() const {
   if (!impl_->has_object) return Eigen::Vector3d::Zero();
   return from_simtk(impl_->object_body.getBodyAngularVelocity(impl_->realized(Stage::Velocity)));
 }
 
-Eigen::Vector3d World::object_velocity() const {
+Eigen::Vector3d SimulationBackend::object_velocity() const {
   if (!impl_->has_object) return Eigen::Vector3d::Zero();
   return from_simtk(impl_->object_body.getBodyOriginVelocity(impl_->realized(Stage::Velocity)));
 }
 
-std::vector<ContactRecord> World::contacts() const { return impl_->read_contacts(); }
+std::vector<ContactRecord> SimulationBackend::contacts() const { return impl_->read_contacts(); }
 
 // ---- the servo
 
@@ -847,20 +847,20 @@ void check_joints(const Eigen::VectorXd& q_d, int num_q, const char* what) {
 }
 }  // namespace
 
-void World::set_joint_targets(const Eigen::VectorXd& q_d) {
-  check_joints(q_d, impl_->num_q, "World::set_joint_targets");
+void SimulationBackend::set_joint_targets(const Eigen::VectorXd& q_d) {
+  check_joints(q_d, impl_->num_q, "SimulationBackend::set_joint_targets");
   const double t = time();
   for (int j = 0; j < impl_->num_q; ++j) impl_->servos[j].target.hold(q_d[j], t);
   impl_->restart([](State&) {});
 }
 
-void World::set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values) {
+void SimulationBackend::set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values) {
   move_joints_to(joints, values, 0);
 }
 
-void World::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
+void SimulationBackend::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
   if (values.size() != static_cast<Eigen::Index>(joints.size()))
-    throw std::invalid_argument("World::move_joints_to: " + std::to_string(values.size()) + " targets for " +
+    throw std::invalid_argument("SimulationBackend::move_joints_to: " + std::to_string(values.size()) + " targets for " +
                                 std::to_string(joints.size()) + " joints");
   const double t = time();
   for (std::size_t k = 0; k < joints.size(); ++k) {
@@ -878,13 +878,13 @@ void World::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd
     impl_->restart([](State&) {});
 }
 
-void World::set_joint_target(int joint, double q_d) {
+void SimulationBackend::set_joint_target(int joint, double q_d) {
   impl_->servos.at(joint).target.hold(q_d, time());
   impl_->restart([](State&) {});
 }
 
-void World::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
-  check_joints(q_d, impl_->num_q, "World::move_joints_to");
+void SimulationBackend::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
+  check_joints(q_d, impl_->num_q, "SimulationBackend::move_joints_to");
   if (!(seconds > 0)) return set_joint_targets(q_d);
   const double t = time();
   for (int j = 0; j < impl_->num_q; ++j) {
@@ -898,27 +898,27 @@ void World::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
   impl_->refresh();
 }
 
-Eigen::VectorXd World::joint_targets() const {
+Eigen::VectorXd SimulationBackend::joint_targets() const {
   Eigen::VectorXd q_d(impl_->num_q);
   for (int j = 0; j < impl_->num_q; ++j) q_d[j] = impl_->servos[j].target_at(time());
   return q_d;
 }
 
-void World::set_servo_gains(double k_p, double saturation_speed) {
+void SimulationBackend::set_servo_gains(double k_p, double saturation_speed) {
   if (!(k_p >= 0 && saturation_speed > 0))
-    throw std::invalid_argument("World::set_servo_gains: k_p >= 0 and saturation speed > 0 needed");
+    throw std::invalid_argument("SimulationBackend::set_servo_gains: k_p >= 0 and saturation speed > 0 needed");
   for (detail::JointServo& j : impl_->servos) j.gains = {k_p, j.effort / saturation_speed};
   impl_->restart([](State&) {});
 }
 
-void World::set_servo_gains(int joint, const ServoGains& gains) {
+void SimulationBackend::set_servo_gains(int joint, const ServoGains& gains) {
   impl_->servos.at(joint).gains = gains;
   impl_->restart([](State&) {});
 }
 
-ServoGains World::servo_gains(int joint) const { return impl_->servos.at(joint).gains; }
+ServoGains SimulationBackend::servo_gains(int joint) const { return impl_->servos.at(joint).gains; }
 
-Eigen::VectorXd World::servo_torques() const {
+Eigen::VectorXd SimulationBackend::servo_torques() const {
   const State& s = impl_->integ->getState();
   Eigen::VectorXd tau(impl_->num_q);
   for (int j = 0; j < impl_->num_q; ++j) {
@@ -931,11 +931,11 @@ Eigen::VectorXd World::servo_torques() const {
 
 // ---- hands
 
-int World::add_hand(const HandSpec& hand) {
+int SimulationBackend::add_hand(const HandSpec& hand) {
   std::vector<int> joints;
   for (int link : hand.links) {
     if (link < 0 || link >= num_links() || impl_->q_of_link[link] < 0)
-      throw std::invalid_argument("World::add_hand: link " + std::to_string(link) + " is not on a revolute joint");
+      throw std::invalid_argument("SimulationBackend::add_hand: link " + std::to_string(link) + " is not on a revolute joint");
     joints.push_back(impl_->q_of_link[link]);
   }
   // per hand link: itself and its descendants (parents come before children)
@@ -960,43 +960,43 @@ int World::add_hand(const HandSpec& hand) {
   return static_cast<int>(impl_->hands.size()) - 1;
 }
 
-void World::preshape(int hand) {
+void SimulationBackend::preshape(int hand) {
   impl_->hands.at(hand).preshape(time(), impl_->servos);
   impl_->restart([](State&) {});
 }
 
-void World::grasp(int hand, GraspForce level) {
+void SimulationBackend::grasp(int hand, GraspForce level) {
   impl_->hands.at(hand).grasp(time(), level, impl_->servos);
   impl_->refresh();  // every target ramps from where it is
 }
 
-void World::release(int hand) {
+void SimulationBackend::release(int hand) {
   impl_->hands.at(hand).release(time(), impl_->servos);
   impl_->refresh();  // every target ramps from where it is
 }
 
-void World::set_hand_shape(int hand, const Eigen::VectorXd& open, const Eigen::VectorXd& closed) {
+void SimulationBackend::set_hand_shape(int hand, const Eigen::VectorXd& open, const Eigen::VectorXd& closed) {
   impl_->hands.at(hand).set_shape(open, closed);
 }
 
-void World::set_grasp_force(int hand, GraspForce level) { impl_->hands.at(hand).set_force_level(level); }
-bool World::grasping(int hand) const { return impl_->hands.at(hand).grasping(); }
+void SimulationBackend::set_grasp_force(int hand, GraspForce level) { impl_->hands.at(hand).set_force_level(level); }
+bool SimulationBackend::grasping(int hand) const { return impl_->hands.at(hand).grasping(); }
 
-std::vector<FingerPhase> World::finger_phases(int hand) const { return impl_->hands.at(hand).phases(); }
-std::vector<double> World::finger_forces(int hand) const { return impl_->hands.at(hand).finger_forces(); }
+std::vector<FingerPhase> SimulationBackend::finger_phases(int hand) const { return impl_->hands.at(hand).phases(); }
+std::vector<double> SimulationBackend::finger_forces(int hand) const { return impl_->hands.at(hand).finger_forces(); }
 
 // ---- contact events
 
-const std::vector<ContactEvent>& World::contact_events() const { return impl_->events; }
+const std::vector<ContactEvent>& SimulationBackend::contact_events() const { return impl_->events; }
 
-std::vector<ContactEvent> World::drain_contact_events() {
+std::vector<ContactEvent> SimulationBackend::drain_contact_events() {
   std::vector<ContactEvent> out(impl_->events.begin() + static_cast<std::ptrdiff_t>(impl_->drained),
                                 impl_->events.end());
   impl_->drained = impl_->events.size();
   return out;
 }
 
-std::vector<PartTouch> World::touching_parts() const {
+std::vector<PartTouch> SimulationBackend::touching_parts() const {
   std::vector<PartTouch> out;
   std::vector<Eigen::Vector3d> sums;
   for (const ContactRecord& c : contacts()) {
@@ -1016,11 +1016,11 @@ std::vector<PartTouch> World::touching_parts() const {
   return out;
 }
 
-int World::object_mesh_faces() const { return impl_->object_faces; }
-double World::object_mesh_max_edge() const { return impl_->object_max_edge; }
-int World::object_support_spheres() const { return impl_->support_spheres; }
+int SimulationBackend::object_mesh_faces() const { return impl_->object_faces; }
+double SimulationBackend::object_mesh_max_edge() const { return impl_->object_max_edge; }
+int SimulationBackend::object_support_spheres() const { return impl_->support_spheres; }
 
-SimulationStatistics World::statistics() const {
+SimulationStatistics SimulationBackend::statistics() const {
   const Integrator& integ = *impl_->integ;
   SimulationStatistics s;
   s.steps = impl_->steps_before + integ.getNumStepsTaken();

@@ -29,7 +29,7 @@ inline Pose from_simtk(const SimTK::Transform& X) {
 }
 
 /// What a viewer (visualizer.cpp) draws from: the world's Simbody handles and specs, owned by
-/// the World (valid while it lives; its Impl does not move when the World handle does).
+/// the SimulationBackend (valid while it lives; its Impl does not move when the SimulationBackend handle does).
 struct SceneHandles {
   const SimTK::MultibodySystem* system = nullptr;
   const SimTK::Integrator* integrator = nullptr;  ///< getState(): the world's present state

@@ -3,7 +3,7 @@
 
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/robot/robot_model.hpp"
-#include "wbgrasp/simbody/world.hpp"
+#include "wbgrasp/simbody/simulation.hpp"
 
 namespace wbgrasp::simbody {
 
@@ -34,6 +34,6 @@ struct WorldOptions {
 
 /// The robot at its table with the object, its body frame the object frame O of 3.4.2, reset to
 /// the robot's neutral configuration and the object at its table pose.
-World make_world(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options = {});
+Simulation make_simulation(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options = {});
 
 }  // namespace wbgrasp::simbody

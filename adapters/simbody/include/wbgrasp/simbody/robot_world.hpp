@@ -2,7 +2,7 @@
 // wbgrasp::World concept (concepts/world.hpp) that adjustment (7), the controllers and execution
 // (9) drive.
 //
-// It wraps simbody::World (the raw system: links, fixtures, servo gains, per-hand controllers by
+// It wraps simbody::Simulation (the raw system: links, fixtures, servo gains, per-hand controllers by
 // index) and speaks body parts and sides instead of links and hand indices: both hands of the
 // robot model are wired to grasp controllers (3.3.2) in the preshape each command names; contacts
 // and contact events are the object's, tagged with the body part (or the table) they touch, the
@@ -16,7 +16,7 @@
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/robot/robot_model.hpp"
 #include "wbgrasp/simbody/make_world.hpp"
-#include "wbgrasp/simbody/world.hpp"
+#include "wbgrasp/simbody/simulation.hpp"
 
 namespace wbgrasp::simbody {
 
@@ -60,8 +60,8 @@ class RobotWorld {
 
   [[nodiscard]] const RobotModel& robot() const { return robot_; }
   /// The raw world: links by index, servo gains, fixtures' contacts, mesh statistics.
-  [[nodiscard]] World& simulation() { return world_; }
-  [[nodiscard]] const World& simulation() const { return world_; }
+  [[nodiscard]] Simulation& simulation() { return world_; }
+  [[nodiscard]] const Simulation& simulation() const { return world_; }
 
   // ---- the World concept
   /// Time 0, the robot at q (every joint's target q), the object at X_WO, all at rest; hands not
@@ -100,8 +100,8 @@ class RobotWorld {
 
  private:
   RobotModel robot_;
-  World world_;
-  std::array<int, 2> hands_{};             ///< simbody::World hand index per side
+  Simulation world_;
+  std::array<int, 2> hands_{};             ///< simbody::Simulation hand index per side
   std::array<HandCommand, 2> commands_{};  ///< the last command per side
   std::vector<int> non_hand_joints_;       ///< q indices the arm targets set
 };

@@ -1,6 +1,6 @@
 // wbgrasp::simbody: a window on a simulated world (Simbody's Visualizer), with keyboard input.
 //
-// A Viewer shows a World as Simbody's simbody-visualizer process draws it: the robot's contact
+// A Viewer shows a Simulation as Simbody's simbody-visualizer process draws it: the robot's contact
 // spheres, the object's primitives, the fixtures and the table top, plus markers (targets) and
 // lines of text the caller sets; it hands back the keys pressed in its window. Drawing is on
 // demand (draw(), at most ViewerOptions::frame_rate frames per second of wall time; the world's
@@ -26,7 +26,7 @@
 
 #include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/robot/body_part.hpp"
-#include "wbgrasp/simbody/world.hpp"
+#include "wbgrasp/simbody/simulation.hpp"
 
 namespace wbgrasp::simbody {
 
@@ -83,7 +83,7 @@ class Viewer {
  public:
   /// Opens the window. Throws ViewerError if the visualizer cannot be started (no display, no
   /// simbody-visualizer executable).
-  explicit Viewer(const World& world, const ViewerOptions& options = {});
+  explicit Viewer(const Simulation& world, const ViewerOptions& options = {});
   ~Viewer();
   Viewer(const Viewer&) = delete;
   Viewer& operator=(const Viewer&) = delete;

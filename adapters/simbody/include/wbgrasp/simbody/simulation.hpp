@@ -1,11 +1,19 @@
-// wbgrasp::simbody: the simulated world, a robot at its table with one object (thesis ch. 3).
+// wbgrasp::simbody::Simulation: the raw Simbody system of a robot at its table with one object and
+// any fixtures (thesis ch. 3), addressed by link, joint and hand index.
 //
-// The C++20 face of the Simbody world. It is built from the adapter's plain specs
-// (src/bridge.hpp: RobotSpec, ObjectSpec, WorldSettings; the robot contract is written there) and
-// speaks the core's types otherwise. Objects are rigid bodies of primitives whose boxes and
-// cylinders are fine triangle meshes; the robot's contact surfaces are analytic spheres; the
-// table top is a stiff half-space at z = 0, infinite in x and y (its front edge at y = 0 is not
-// modelled: nothing below y = 0 is off the table); the integrator is CPodes BDF/Newton.
+// The adapter's three names for a world, and the core's one:
+//   wbgrasp::World (concepts/world.hpp)  the core's concept: what adjustment, control and execution
+//                                        need of any simulator, in body parts and sides;
+//   simbody::RobotWorld (robot_world.hpp) the Simbody model of that concept, built from a RobotModel
+//                                        and a PlacedObject, both hands under grasp controllers;
+//   simbody::Simulation (this header)    the raw system RobotWorld wraps: built from the plain specs
+//                                        of specs.hpp (RobotSpec, ObjectSpec, WorldSettings; the
+//                                        robot contract is written there), links and hands by index;
+//   bridge::SimulationBackend (internal) the C++17 object behind Simulation that includes Simbody.
+// Contact is analytic by default (closed-form sphere-primitive and support-point contact, anchored
+// friction) or Simbody's mesh contact as the reference (bridge::ContactModel); the table top is the
+// plane z = 0, infinite in x and y (its front edge at y = 0 is not modelled); the integrator is
+// CPodes BDF/Newton.
 #pragma once
 
 #include <memory>
@@ -13,15 +21,12 @@
 
 #include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/concepts/world.hpp"
+#include "wbgrasp/simbody/specs.hpp"
 
 namespace wbgrasp::simbody {
 
 namespace bridge {
-struct RobotSpec;
-struct ObjectSpec;
-struct WorldSettings;
-struct HandSpec;
-class World;
+class SimulationBackend;  // internal (src/bridge.hpp)
 }  // namespace bridge
 
 /// What touches what in a contact (mirrors bridge::ContactKind).
@@ -102,13 +107,13 @@ struct SimulationStatistics {
 /// The robot, one object, the table and any fixtures as one Simbody system with its integrator.
 /// A System/State pair behind one handle: const members read the current state; reset, the
 /// switches and step_to change it.
-class World {
+class Simulation {
  public:
   /// Builds the system. Throws std::invalid_argument for a malformed robot or object.
-  World(const bridge::RobotSpec& robot, const bridge::ObjectSpec& object, const bridge::WorldSettings& settings);
-  ~World();
-  World(World&&) noexcept;
-  World& operator=(World&&) noexcept;
+  Simulation(const bridge::RobotSpec& robot, const bridge::ObjectSpec& object, const bridge::WorldSettings& settings);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
 
   [[nodiscard]] int num_links() const;
   [[nodiscard]] int num_q() const;  ///< one angle per revolute joint, in link order
@@ -197,7 +202,7 @@ class World {
   [[nodiscard]] SimulationStatistics statistics() const;
 
  private:
-  std::unique_ptr<bridge::World> world_;
+  std::unique_ptr<bridge::SimulationBackend> world_;
   friend class Viewer;  // visualizer.hpp draws the raw system
 };
 
