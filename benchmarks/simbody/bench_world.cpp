@@ -134,7 +134,13 @@ void BM_HandClosesOnCylinder(benchmark::State& state) {
   state.counters["lift_real_time_factor"] = lift.value();
   state.SetLabel(contact_name(state.range(0)));
 }
-BENCHMARK(BM_HandClosesOnCylinder)->ArgName("contact")->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_HandClosesOnCylinder)
+    ->ArgName("contact")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 /// (c) Two hands lift a 1 kg box from its sides: the squeeze and the lift of the physics test's
 /// scenario (tests/simbody/humanoid_arms_test.cpp). The approach is not timed.
@@ -163,7 +169,13 @@ void BM_TwoHandsLiftBox(benchmark::State& state) {
   state.counters["lift_real_time_factor"] = lift.value();
   state.SetLabel(contact_name(state.range(0)));
 }
-BENCHMARK(BM_TwoHandsLiftBox)->ArgName("contact")->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_TwoHandsLiftBox)
+    ->ArgName("contact")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 /// (d) A template's demonstration stream replayed as `demo record` does (record_demonstration),
 /// world built and placed outside the timing. Arguments: template 1-7, contact. The mesh reference

@@ -113,7 +113,7 @@ TEST_CASE("humanoid arms: two palms squeeze a 1 kg box from its sides, lift it 1
   CHECK(!sc.touches_table());
   CHECK(sc.touches(BodyPart::right_hand));
   CHECK(sc.touches(BodyPart::left_hand));
-  CHECK(sc.max_slip < 2e-3);
+  CHECK(sc.max_slip < 5e-4);  // less than 0.5 mm over the hold (0.007 mm)
   CHECK(tilt < 5 * std::numbers::pi / 180);
   CHECK(sc.max_shoulder_torque <= sc.robot.efforts()[r[0]] + 1e-9);  // the servo never exceeds its effort
 

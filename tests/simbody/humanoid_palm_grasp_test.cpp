@@ -25,7 +25,7 @@ bool has(const std::vector<BodyPart>& parts, BodyPart p) {
 // shorter grasp and humanoid tests cover the same code).
 TEST_CASE(
     "Humanoid palm grasp: the right hand closes on an upright 5 cm cylinder from the top and lifts it 10 cm and holds "
-    "it 3 s with less than 2 mm of slip" *
+    "it 3 s with less than 0.5 mm of slip" *
     doctest::test_suite("physics-long")) {
   const auto wall0 = std::chrono::steady_clock::now();
   test::PalmGraspScenario s(test::humanoid());
@@ -73,7 +73,7 @@ TEST_CASE(
   // hold 3 s
   const test::PhaseTiming hold = s.hold(3.0);
   const double held = s.object_height_gain();
-  CHECK(s.slip() < 2e-3);
+  CHECK(s.slip() < 5e-4);  // sticking friction: less than 0.5 mm over the 3 s hold (0.07 mm)
   CHECK(held >= 0.09);
   bool hand = false, table = false;
   for (const simbody::PartContact& c : w.contacts()) {

@@ -50,7 +50,6 @@ struct SurfacePoint {
 };
 SurfacePoint nearest_surface_point(const PrimitiveSpec& primitive, const Eigen::Vector3d& p_P);
 
-
 class SimulationBackend;
 namespace detail {
 struct SceneHandles;  // backend/world_backend.hpp: the Simbody handles a viewer draws from

@@ -43,7 +43,8 @@ FingerPhase to_core(bridge::FingerPhase p) {
 }
 }  // namespace
 
-Simulation::Simulation(const bridge::RobotSpec& robot, const bridge::ObjectSpec& object, const bridge::WorldSettings& settings)
+Simulation::Simulation(const bridge::RobotSpec& robot, const bridge::ObjectSpec& object,
+                       const bridge::WorldSettings& settings)
     : world_(std::make_unique<bridge::SimulationBackend>(robot, object, settings)) {}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
@@ -53,7 +54,9 @@ int Simulation::num_links() const { return world_->num_links(); }
 int Simulation::num_q() const { return world_->num_q(); }
 bool Simulation::has_object() const { return world_->has_object(); }
 
-void Simulation::reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO) { world_->reset(q, to_bridge(X_WO)); }
+void Simulation::reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO) {
+  world_->reset(q, to_bridge(X_WO));
+}
 void Simulation::set_gravity(bool on) { world_->set_gravity(on); }
 void Simulation::set_table(bool on) { world_->set_table(on); }
 bool Simulation::gravity() const { return world_->gravity(); }
@@ -86,7 +89,9 @@ void Simulation::move_joints_to(const std::vector<int>& joints, const Eigen::Vec
 }
 void Simulation::move_joints_to(const Eigen::VectorXd& q_d, double seconds) { world_->move_joints_to(q_d, seconds); }
 Eigen::VectorXd Simulation::joint_targets() const { return world_->joint_targets(); }
-void Simulation::set_servo_gains(double k_p, double saturation_speed) { world_->set_servo_gains(k_p, saturation_speed); }
+void Simulation::set_servo_gains(double k_p, double saturation_speed) {
+  world_->set_servo_gains(k_p, saturation_speed);
+}
 void Simulation::set_servo_gains(int joint, const ServoGains& gains) {
   world_->set_servo_gains(joint, {gains.k_p, gains.k_v});
 }

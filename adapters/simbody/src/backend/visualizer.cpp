@@ -315,7 +315,8 @@ struct Viewer::Impl {
   }
 };
 
-Viewer::Viewer(const SimulationBackend& world, const ViewerSettings& settings) : impl_(std::make_unique<Impl>(world, settings)) {}
+Viewer::Viewer(const SimulationBackend& world, const ViewerSettings& settings)
+    : impl_(std::make_unique<Impl>(world, settings)) {}
 Viewer::~Viewer() = default;
 
 bool Viewer::draw() { return impl_->draw(); }

@@ -800,8 +800,8 @@ int SimulationBackend::step_to(double t_end) {
     w.sample();
     stalled = integ.getTime() > before ? 0 : stalled + 1;
     if (stalled > 10)
-      throw std::runtime_error("SimulationBackend::step_to: the integrator made no progress at t = " + std::to_string(before) +
-                               " s (" + integ.getMethodName() + ")");
+      throw std::runtime_error("SimulationBackend::step_to: the integrator made no progress at t = " +
+                               std::to_string(before) + " s (" + integ.getMethodName() + ")");
   }
   return static_cast<int>(w.steps_before + w.integ->getNumStepsTaken() - steps0);
 }
@@ -860,8 +860,8 @@ void SimulationBackend::set_joint_targets(const std::vector<int>& joints, const 
 
 void SimulationBackend::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
   if (values.size() != static_cast<Eigen::Index>(joints.size()))
-    throw std::invalid_argument("SimulationBackend::move_joints_to: " + std::to_string(values.size()) + " targets for " +
-                                std::to_string(joints.size()) + " joints");
+    throw std::invalid_argument("SimulationBackend::move_joints_to: " + std::to_string(values.size()) +
+                                " targets for " + std::to_string(joints.size()) + " joints");
   const double t = time();
   for (std::size_t k = 0; k < joints.size(); ++k) {
     detail::JointTarget& target = impl_->servos.at(joints[k]).target;
@@ -935,7 +935,8 @@ int SimulationBackend::add_hand(const HandSpec& hand) {
   std::vector<int> joints;
   for (int link : hand.links) {
     if (link < 0 || link >= num_links() || impl_->q_of_link[link] < 0)
-      throw std::invalid_argument("SimulationBackend::add_hand: link " + std::to_string(link) + " is not on a revolute joint");
+      throw std::invalid_argument("SimulationBackend::add_hand: link " + std::to_string(link) +
+                                  " is not on a revolute joint");
     joints.push_back(impl_->q_of_link[link]);
   }
   // per hand link: itself and its descendants (parents come before children)

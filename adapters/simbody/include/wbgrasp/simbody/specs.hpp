@@ -88,7 +88,6 @@ struct ObjectSpec {
   MassSpec mass;                          ///< in the object frame O
 };
 
-
 /// A static obstacle welded to the world (a cradle, a wall): an object that never moves.
 struct FixtureSpec {
   ObjectSpec shape;
@@ -159,7 +158,7 @@ struct AnalyticContactSettings {
   /// loaded contacts began to slide (palm-top replay: 72,000 evaluations with the hard cap, 47,000
   /// with 0.8). Below the fraction the anchor keeps the whole stretch: no creep.
   double stick_fraction = 0.8;
-  double rim_bump = 3e-5;       ///< m: a cylinder's rim polygon departs from the circle by at most this
+  double rim_bump = 3e-5;  ///< m: a cylinder's rim polygon departs from the circle by at most this
   /// m: surfaces this close count as touching in the contact records and events (with zero force),
   /// so that an object placed on the table touches it from the start.
   double touch_tolerance = 1e-6;
