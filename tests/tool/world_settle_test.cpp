@@ -79,4 +79,10 @@ TEST_CASE("world settle: objects that cannot be placed exit 2 with one line nami
 
   r = run(t.path, {"world", "settle", (t.path / "missing.json").string()});
   CHECK(r.code == 2);
+
+  // a contact model the world does not have
+  r = run(t.path, {"world", "settle", edge.string(), "--contact", "soft"});
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err.find("--contact") != std::string::npos);
 }
