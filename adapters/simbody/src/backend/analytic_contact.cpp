@@ -103,72 +103,63 @@ int AnalyticContact::object_support_points() const {
   return n;
 }
 
+/// Robot spheres against the object's and the fixtures' primitives (`fixture` -1: the object).
 template <class Sink>
-void AnalyticContact::for_each_touch(const State& s, double min_depth, Sink&& sink) const {
+void AnalyticContact::spheres_against_solid(const State& s, const ContactSolid& solid, int fixture, double min_depth,
+                                            Sink& sink) const {
   const double k_sphere = settings_.sphere_stiffness, c_sphere = settings_.sphere_dissipation;
-  const double k_support = settings_.support_stiffness, c_support = settings_.support_dissipation;
-
-  // every link's pose and bounding-sphere centre, once per pass (each pose lookup is a cache access)
-  link_poses_.resize(links_.size());
-  link_bounds_.resize(links_.size());
-  for (std::size_t l = 0; l < links_.size(); ++l) {
-    link_poses_[l] = links_[l].body.getBodyTransform(s);
-    link_bounds_[l] = link_poses_[l] * links_[l].bound_center;
-  }
-
-  // ---- robot spheres against the object's and the fixtures' primitives
-  auto spheres_vs_solid = [&](const ContactSolid& solid, int fixture) {
-    const Transform& X_WB = solid.body.getBodyTransform(s);
-    for (int j = 0; j < static_cast<int>(solid.primitives.size()); ++j) {
-      const PrimitiveSpec& prim = solid.primitives[j];
-      const Transform X_WP = X_WB * solid.X_BP[j];
-      for (std::size_t l = 0; l < links_.size(); ++l) {
-        const ContactLink& L = links_[l];
-        if (fixture >= 0 && L.immovable) continue;
-        if ((link_bounds_[l] - X_WP.p()).norm() > L.bound_radius + solid.bound_radius[j]) continue;
-        const Transform& X_WL = link_poses_[l];
-        for (int k = 0; k < static_cast<int>(L.spheres.size()); ++k) {
-          const double r = L.spheres[k].radius;
-          const Vec3 c_W = X_WL * to_vec3(L.spheres[k].center_L);
-          const SurfacePoint q = nearest_surface_point(prim, to_eigen(~X_WP * c_W));
-          const double depth = r - q.signed_distance;
-          if (!(depth > min_depth)) continue;
-          const Vec3 n_W = X_WP.R() * to_vec3(q.normal);  // out of the primitive toward the sphere centre
-          Touch t;
-          t.depth = depth;
-          t.k = k_sphere;
-          t.c = c_sphere;
-          t.link = L.link;
-          t.sphere = k;
-          t.body_part = L.body_part;
-          t.key = pair_key(kSphereSolid, L.first_sphere + k, fixture + 1, j);
-          if (fixture < 0) {
-            t.kind = ContactKind::object_link;
-            t.A = &solid.body;
-            t.B = &L.body;
-            t.primitive = j;
-            t.n = n_W;
-            t.pA = X_WP * to_vec3(q.point);
-            t.pB = c_W - r * n_W;
-          } else {
-            t.kind = ContactKind::link_fixture;
-            t.A = &L.body;
-            t.B = &solid.body;
-            t.fixture = fixture;
-            t.primitive = j;
-            t.n = -n_W;
-            t.pA = c_W - r * n_W;
-            t.pB = X_WP * to_vec3(q.point);
-          }
-          sink(t);
+  const Transform& X_WB = solid.body.getBodyTransform(s);
+  for (int j = 0; j < static_cast<int>(solid.primitives.size()); ++j) {
+    const PrimitiveSpec& prim = solid.primitives[j];
+    const Transform X_WP = X_WB * solid.X_BP[j];
+    for (std::size_t l = 0; l < links_.size(); ++l) {
+      const ContactLink& L = links_[l];
+      if (fixture >= 0 && L.immovable) continue;
+      if ((link_bounds_[l] - X_WP.p()).norm() > L.bound_radius + solid.bound_radius[j]) continue;
+      const Transform& X_WL = link_poses_[l];
+      for (int k = 0; k < static_cast<int>(L.spheres.size()); ++k) {
+        const double r = L.spheres[k].radius;
+        const Vec3 c_W = X_WL * to_vec3(L.spheres[k].center_L);
+        const SurfacePoint q = nearest_surface_point(prim, to_eigen(~X_WP * c_W));
+        const double depth = r - q.signed_distance;
+        if (!(depth > min_depth)) continue;
+        const Vec3 n_W = X_WP.R() * to_vec3(q.normal);  // out of the primitive toward the sphere centre
+        Touch t;
+        t.depth = depth;
+        t.k = k_sphere;
+        t.c = c_sphere;
+        t.link = L.link;
+        t.sphere = k;
+        t.body_part = L.body_part;
+        t.key = pair_key(kSphereSolid, L.first_sphere + k, fixture + 1, j);
+        if (fixture < 0) {
+          t.kind = ContactKind::object_link;
+          t.A = &solid.body;
+          t.B = &L.body;
+          t.primitive = j;
+          t.n = n_W;
+          t.pA = X_WP * to_vec3(q.point);
+          t.pB = c_W - r * n_W;
+        } else {
+          t.kind = ContactKind::link_fixture;
+          t.A = &L.body;
+          t.B = &solid.body;
+          t.fixture = fixture;
+          t.primitive = j;
+          t.n = -n_W;
+          t.pA = c_W - r * n_W;
+          t.pB = X_WP * to_vec3(q.point);
         }
+        sink(t);
       }
     }
-  };
-  if (has_object_) spheres_vs_solid(object_, -1);
-  for (int f = 0; f < static_cast<int>(fixtures_.size()); ++f) spheres_vs_solid(fixtures_[f], f);
+  }
+}
 
-  // ---- robot spheres against each other, for the link pairs that may collide
+/// Robot spheres against each other, for the link pairs that may collide.
+template <class Sink>
+void AnalyticContact::spheres_against_spheres(double min_depth, Sink& sink) const {
+  const double k_sphere = settings_.sphere_stiffness, c_sphere = settings_.sphere_dissipation;
   for (const auto& [a, b] : link_pairs_) {
     const ContactLink& La = links_[a];
     const ContactLink& Lb = links_[b];
@@ -203,9 +194,12 @@ void AnalyticContact::for_each_touch(const State& s, double min_depth, Sink&& si
       }
     }
   }
-  if (!has_object_) return;
+}
 
-  // ---- the object's support points against the table top (the plane z = table height)
+/// The object's support points against the table top (the plane z = table height).
+template <class Sink>
+void AnalyticContact::object_against_table(const State& s, double min_depth, Sink& sink) const {
+  const double k_support = settings_.support_stiffness, c_support = settings_.support_dissipation;
   const Transform& X_WO = object_.body.getBodyTransform(s);
   const double table_z = table_.getBodyTransform(s).p()[2];
   const Vec3 up(0, 0, 1);
@@ -256,10 +250,16 @@ void AnalyticContact::for_each_touch(const State& s, double min_depth, Sink&& si
     const std::vector<Vec3>& points = object_.supports[j];
     for (int i = 0; i < static_cast<int>(points.size()); ++i) touch_table(X_WO * points[i], i, polygon_weight);
   }
+}
 
-  // ---- the object against the fixtures: its spheres exactly, its boxes and cylinders at their
-  // support points (exact where a corner or rim meets a fixture's face or edge; an edge of a
-  // fixture pressing into the middle of an object's face is not seen: an approximation)
+/// The object against the fixtures: its spheres exactly, its boxes and cylinders at their
+/// support points (exact where a corner or rim meets a fixture's face or edge; an edge of a
+/// fixture pressing into the middle of an object's face is not seen: an approximation)
+template <class Sink>
+void AnalyticContact::object_against_fixtures(const State& s, double min_depth, Sink& sink) const {
+  const double k_sphere = settings_.sphere_stiffness, c_sphere = settings_.sphere_dissipation;
+  const double k_support = settings_.support_stiffness, c_support = settings_.support_dissipation;
+  const Transform& X_WO = object_.body.getBodyTransform(s);
   for (int f = 0; f < static_cast<int>(fixtures_.size()); ++f) {
     const ContactSolid& F = fixtures_[f];
     const Transform& X_WF = F.body.getBodyTransform(s);
@@ -297,6 +297,25 @@ void AnalyticContact::for_each_touch(const State& s, double min_depth, Sink&& si
       }
     }
   }
+}
+
+template <class Sink>
+void AnalyticContact::for_each_touch(const State& s, double min_depth, Sink&& sink) const {
+  // every link's pose and bounding-sphere centre, once per pass (each pose lookup is a cache access)
+  link_poses_.resize(links_.size());
+  link_bounds_.resize(links_.size());
+  for (std::size_t l = 0; l < links_.size(); ++l) {
+    link_poses_[l] = links_[l].body.getBodyTransform(s);
+    link_bounds_[l] = link_poses_[l] * links_[l].bound_center;
+  }
+
+  if (has_object_) spheres_against_solid(s, object_, -1, min_depth, sink);
+  for (int f = 0; f < static_cast<int>(fixtures_.size()); ++f)
+    spheres_against_solid(s, fixtures_[f], f, min_depth, sink);
+  spheres_against_spheres(min_depth, sink);
+  if (!has_object_) return;
+  object_against_table(s, min_depth, sink);
+  object_against_fixtures(s, min_depth, sink);
 }
 
 bool AnalyticContact::force_of(const State& s, const Touch& t, const Anchors& old, Vec3& F_A, Anchor& next) const {

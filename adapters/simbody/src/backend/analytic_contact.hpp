@@ -77,6 +77,16 @@ class AnalyticContact : public SimTK::Force::Custom::Implementation {
   /// Calls sink(touch) for every pair whose surfaces overlap by more than min_depth (m).
   template <class Sink>
   void for_each_touch(const SimTK::State& s, double min_depth, Sink&& sink) const;
+  // the passes of for_each_touch; the robot-sphere passes read link_poses_ and link_bounds_
+  template <class Sink>
+  void spheres_against_solid(const SimTK::State& s, const ContactSolid& solid, int fixture, double min_depth,
+                             Sink& sink) const;
+  template <class Sink>
+  void spheres_against_spheres(double min_depth, Sink& sink) const;
+  template <class Sink>
+  void object_against_table(const SimTK::State& s, double min_depth, Sink& sink) const;
+  template <class Sink>
+  void object_against_fixtures(const SimTK::State& s, double min_depth, Sink& sink) const;
   /// The force on body A at the touch's point and the anchor to keep (false: none).
   bool force_of(const SimTK::State& s, const Touch& t, const Anchors& old, SimTK::Vec3& F_A, Anchor& next) const;
 

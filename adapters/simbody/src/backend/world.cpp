@@ -274,50 +274,41 @@ struct SimulationBackend::Impl {
     support_spheres = element->object_support_points();
   }
 
-  void build() {
-    const ContactMaterial object_mat = material(settings.object_material);
-    const ContactMaterial robot_mat = material(settings.robot_material);
-    // Cliques switch contact off between their members.
-    // A surface that shares any clique with another never touches it. One clique for all robot
-    // links and the table would switch self contact off too, so each link shares a clique of its
-    // own with the table.
-    const int n = static_cast<int>(robot.links.size());
-    std::vector<ContactCliqueId> link_vs_table(n);
-    for (ContactCliqueId& c : link_vs_table) c = ContactSurface::createNewContactClique();
-    const ContactCliqueId immovable = ContactSurface::createNewContactClique();  // table, fixtures, welded links
-    // With support points (TableContact) the object's meshes skip the table and its support
-    // spheres meet nothing but the table: each link shares a second clique of its own with them,
-    // and every fixture one with them.
-    const bool mesh = settings.contact_model == ContactModel::mesh;
-    const bool supports = settings.table_contact == TableContact::support_points;
-    std::vector<ContactCliqueId> link_vs_supports(n);
-    for (ContactCliqueId& c : link_vs_supports) c = ContactSurface::createNewContactClique();
-    const ContactCliqueId fixture_vs_supports = ContactSurface::createNewContactClique();
-    const ContactCliqueId mesh_vs_table = ContactSurface::createNewContactClique();
+  /// The cliques of mesh contact (a surface that shares any clique with another never touches it)
+  /// and the contact model, for the parts of build().
+  struct BuildContext {
+    bool mesh = false;      ///< ContactModel::mesh
+    bool supports = false;  ///< TableContact::support_points
+    std::vector<ContactCliqueId> link_vs_table, link_vs_supports;
+    ContactCliqueId immovable, fixture_vs_supports, mesh_vs_table;
+  };
 
-    // ---- table: a half-space on a body that slides along world z, locked at 0 (on) or far below (off)
-    {
-      Body::Rigid body(MassProperties(1, Vec3(0), UnitInertia(1)));
-      int ordinal = -1;
-      if (mesh) {
-        ContactSurface top(ContactGeometry::HalfSpace(), material(settings.table_material));
-        top.joinClique(immovable);
-        if (supports) top.joinClique(mesh_vs_table);
-        for (ContactCliqueId c : link_vs_table) top.joinClique(c);
-        ordinal = body.addContactSurface(table_surface_frame(), top);
-      }
-      const Rotation x_to_z(-Pi / 2, YAxis);  // the slider moves along its frames' x axis
-      table_body = MobilizedBody::Slider(matter.Ground(), Transform(x_to_z), body, Transform(x_to_z));
-      if (mesh) record(table_body, {{ordinal, SurfaceOwner{Owner::table, -1, 0}}});
+  /// The table: a half-space on a body that slides along world z, locked at 0 (on) or far below (off).
+  void add_table(const BuildContext& c) {
+    Body::Rigid body(MassProperties(1, Vec3(0), UnitInertia(1)));
+    int ordinal = -1;
+    if (c.mesh) {
+      ContactSurface top(ContactGeometry::HalfSpace(), material(settings.table_material));
+      top.joinClique(c.immovable);
+      if (c.supports) top.joinClique(c.mesh_vs_table);
+      for (ContactCliqueId c : c.link_vs_table) top.joinClique(c);
+      ordinal = body.addContactSurface(table_surface_frame(), top);
     }
+    const Rotation x_to_z(-Pi / 2, YAxis);  // the slider moves along its frames' x axis
+    table_body = MobilizedBody::Slider(matter.Ground(), Transform(x_to_z), body, Transform(x_to_z));
+    if (c.mesh) record(table_body, {{ordinal, SurfaceOwner{Owner::table, -1, 0}}});
+  }
 
-    // ---- robot
-    // Joined links never collide: a link and its parent, and a link and its nearest ancestor with
-    // contact surfaces when the links between have none (the massless links of a multi-axis
-    // joint: a shoulder's three axes join the shoulder to the upper arm, whose spheres overlap).
-    std::vector<std::vector<ContactCliqueId>> joint_cliques(n);
+  /// Joined links never collide: a link and its parent, and a link and its nearest ancestor with
+  /// contact surfaces when the links between have none (the massless links of a multi-axis
+  /// joint: a shoulder's three axes join the shoulder to the upper arm, whose spheres overlap).
+  /// Fills each link's joint cliques and whether it is welded to the ground; returns the joined pairs.
+  std::vector<std::pair<int, int>> link_relations(std::vector<std::vector<ContactCliqueId>>& joint_cliques,
+                                                  std::vector<bool>& welded_to_ground) {
+    const int n = static_cast<int>(robot.links.size());
     std::vector<std::pair<int, int>> joined;  // (child, parent or nearest ancestor with surfaces)
-    std::vector<bool> welded_to_ground(n, false);
+    joint_cliques.assign(n, {});
+    welded_to_ground.assign(n, false);
     for (int i = 0; i < n; ++i) {
       const LinkSpec& L = robot.links[i];
       if (i == 0 && L.parent != -1) throw std::invalid_argument("robot: link 0 is the root and has no parent");
@@ -335,6 +326,14 @@ struct SimulationBackend::Impl {
       }
       welded_to_ground[i] = i == 0 || (L.joint == JointKind::fixed && welded_to_ground[L.parent]);
     }
+    return joined;
+  }
+
+  /// The robot's links: bodies, contact spheres (mesh) or contact links (analytic), mobilizers.
+  void add_links(const BuildContext& c, const std::vector<std::vector<ContactCliqueId>>& joint_cliques,
+                 const std::vector<bool>& welded_to_ground) {
+    const ContactMaterial robot_mat = material(settings.robot_material);
+    const int n = static_cast<int>(robot.links.size());
     std::vector<std::pair<int, ContactCliqueId>> group_cliques;
     auto group_clique = [&](int g) {
       for (const auto& [id, c] : group_cliques)
@@ -351,15 +350,15 @@ struct SimulationBackend::Impl {
         throw std::invalid_argument("robot: link " + std::to_string(i) + " (" + L.name +
                                     ") is on a revolute joint and needs a positive mass");
       Body::Rigid body(mass_properties(L.mass));
-      std::vector<ContactCliqueId> cliques{link_vs_table[i], link_vs_supports[i]};
+      std::vector<ContactCliqueId> cliques{c.link_vs_table[i], c.link_vs_supports[i]};
       cliques.insert(cliques.end(), joint_cliques[i].begin(), joint_cliques[i].end());
       if (L.group >= 0) cliques.push_back(group_clique(L.group));
-      if (welded_to_ground[i]) cliques.push_back(immovable);
+      if (welded_to_ground[i]) cliques.push_back(c.immovable);
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
       for (int k = 0; k < static_cast<int>(L.spheres.size()); ++k) {
         const ContactSphereSpec& sp = L.spheres[k];
         if (!(sp.radius > 0)) throw std::invalid_argument("robot: link " + L.name + ": sphere radius must be positive");
-        if (!mesh) continue;
+        if (!c.mesh) continue;
         ContactSurface surface(ContactGeometry::Sphere(sp.radius), robot_mat);
         for (ContactCliqueId c : cliques) surface.joinClique(c);
         surfaces.push_back(
@@ -380,10 +379,13 @@ struct SimulationBackend::Impl {
       }
       links.push_back(mb);
       record(mb, surfaces);
-      if (!mesh && !L.spheres.empty()) contact_links.push_back(contact_link(mb, i, welded_to_ground[i]));
+      if (!c.mesh && !L.spheres.empty()) contact_links.push_back(contact_link(mb, i, welded_to_ground[i]));
     }
+  }
 
-    // ---- the servos, one per revolute joint
+  /// The servos, one per revolute joint.
+  void add_servos() {
+    const int n = static_cast<int>(robot.links.size());
     for (int i = 0; i < n; ++i) {
       if (q_of_link[i] < 0) continue;
       const LinkSpec& L = robot.links[i];
@@ -401,50 +403,58 @@ struct SimulationBackend::Impl {
     if (!servos.empty()) Force::Custom(forces, new ServoForce(&servos, &links));
     link_touches.assign(n, 0);
     link_forces.assign(n, 0.0);
+  }
 
-    // ---- fixtures, welded to the world
+  /// The fixtures, welded to the world.
+  void add_fixtures(const BuildContext& c) {
+    const ContactMaterial object_mat = material(settings.object_material);
     for (int f = 0; f < static_cast<int>(settings.fixtures.size()); ++f) {
       const FixtureSpec& fx = settings.fixtures[f];
       MassSpec m = fx.shape.mass;
       if (!(m.mass > 0)) m = MassSpec{1, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()};
       Body::Rigid body(mass_properties(m));
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
-      if (mesh)
+      if (c.mesh)
         add_primitives(body, fx.shape, object_mat,
-                       {immovable, fixture_vs_supports, ContactSurface::createNewContactClique()}, Owner::fixture, f,
-                       false, surfaces);
+                       {c.immovable, c.fixture_vs_supports, ContactSurface::createNewContactClique()}, Owner::fixture,
+                       f, false, surfaces);
       else
         check_primitives(fx.shape);
       fixtures.push_back(MobilizedBody::Weld(matter.Ground(), to_simtk(fx.X_WF), body, Transform()));
       record(fixtures.back(), surfaces);
-      if (!mesh)
+      if (!c.mesh)
         contact_fixtures.push_back(detail::make_contact_solid(fixtures.back(), fx.shape, settings.analytic.rim_bump));
     }
+  }
 
-    // ---- the object, a free body
+  /// The object, a free body.
+  void add_object(const BuildContext& c) {
+    const ContactMaterial object_mat = material(settings.object_material);
     if (!object.primitives.empty()) {
       if (!(object.mass.mass > 0)) throw std::invalid_argument("object: mass must be positive");
       Body::Rigid body(mass_properties(object.mass));
       std::vector<std::pair<int, SurfaceOwner>> surfaces;
       std::vector<ContactCliqueId> cliques{ContactSurface::createNewContactClique()};
-      if (!mesh) {
+      if (!c.mesh) {
         check_primitives(object);
-      } else if (supports) {
-        cliques.push_back(mesh_vs_table);
-        std::vector<ContactCliqueId> support_cliques = link_vs_supports;
-        support_cliques.push_back(fixture_vs_supports);
+      } else if (c.supports) {
+        cliques.push_back(c.mesh_vs_table);
+        std::vector<ContactCliqueId> support_cliques = c.link_vs_supports;
+        support_cliques.push_back(c.fixture_vs_supports);
         add_supports(body, object, support_cliques, surfaces);
       }
-      // spheres are analytic against the table either way: with supports they stay out of mesh_vs_table
-      if (mesh)
+      // spheres are analytic against the table either way: with c.supports they stay out of c.mesh_vs_table
+      if (c.mesh)
         add_primitives(body, object, object_mat, cliques, Owner::object, 0, true, surfaces,
-                       supports ? &mesh_vs_table : nullptr);
+                       c.supports ? &c.mesh_vs_table : nullptr);
       object_body = MobilizedBody::Free(matter.Ground(), Transform(), body, Transform());
       has_object = true;
       record(object_body, surfaces);
     }
-    if (!mesh) add_analytic_contact(joined);
+  }
 
+  /// Topology, model, the table's and gravity's switches, and the integrator.
+  void start_integrator() {
     // No body frames or joint axes when a viewer draws the world (visualizer.cpp draws the
     // contact surfaces); affects nothing else.
     matter.setShowDefaultGeometry(false);
@@ -464,6 +474,38 @@ struct SimulationBackend::Impl {
     // box on the table)
     integ->setReturnEveryInternalStep(true);
     integ->initialize(s);
+  }
+
+  void build() {
+    // Cliques switch contact off between their members.
+    // A surface that shares any clique with another never touches it. One clique for all robot
+    // links and the table would switch self contact off too, so each link shares a clique of its
+    // own with the table.
+    const int n = static_cast<int>(robot.links.size());
+    BuildContext c;
+    c.link_vs_table.resize(n);
+    for (ContactCliqueId& id : c.link_vs_table) id = ContactSurface::createNewContactClique();
+    c.immovable = ContactSurface::createNewContactClique();  // table, fixtures, welded links
+    // With support points (TableContact) the object's meshes skip the table and its support
+    // spheres meet nothing but the table: each link shares a second clique of its own with them,
+    // and every fixture one with them.
+    c.mesh = settings.contact_model == ContactModel::mesh;
+    c.supports = settings.table_contact == TableContact::support_points;
+    c.link_vs_supports.resize(n);
+    for (ContactCliqueId& id : c.link_vs_supports) id = ContactSurface::createNewContactClique();
+    c.fixture_vs_supports = ContactSurface::createNewContactClique();
+    c.mesh_vs_table = ContactSurface::createNewContactClique();
+
+    add_table(c);
+    std::vector<std::vector<ContactCliqueId>> joint_cliques;
+    std::vector<bool> welded_to_ground;
+    const std::vector<std::pair<int, int>> joined = link_relations(joint_cliques, welded_to_ground);
+    add_links(c, joint_cliques, welded_to_ground);
+    add_servos();
+    add_fixtures(c);
+    add_object(c);
+    if (!c.mesh) add_analytic_contact(joined);
+    start_integrator();
   }
 
   /// Copies the integrator's state, lets `edit` change it, and restarts the integrator there.
