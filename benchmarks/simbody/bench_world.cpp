@@ -40,6 +40,9 @@ void report_statistics(benchmark::State& state, const simbody::SimulationStatist
   state.counters["realizations"] = static_cast<double>(s.realizations);
   state.counters["steps"] = static_cast<double>(s.steps);
   state.counters["restarts"] = static_cast<double>(s.restarts);
+  state.counters["jacobians"] = static_cast<double>(s.jacobians);
+  state.counters["err_fails"] = static_cast<double>(s.error_test_failures);
+  state.counters["conv_fails"] = static_cast<double>(s.convergence_failures);
 }
 
 PlacedObject resting_object(int which) {

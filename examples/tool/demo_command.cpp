@@ -184,6 +184,7 @@ int run_record(const RecordArgs& a) {
                        {"realizations", st.realizations},
                        {"error_test_failures", st.error_test_failures},
                        {"convergence_failures", st.convergence_failures},
+                       {"jacobians", st.jacobians},
                        {"restarts", st.restarts}};
     std::cout << j.dump(2) << "\n";
   } else {

@@ -141,8 +141,7 @@ int Simulation::object_mesh_faces() const { return world_->object_mesh_faces(); 
 double Simulation::object_mesh_max_edge() const { return world_->object_mesh_max_edge(); }
 int Simulation::object_support_spheres() const { return world_->object_support_spheres(); }
 SimulationStatistics Simulation::statistics() const {
-  const bridge::SimulationStatistics s = world_->statistics();
-  return {s.steps, s.realizations, s.error_test_failures, s.convergence_failures, s.restarts, s.contact_evaluations};
+  return world_->statistics();
 }
 
 }  // namespace wbgrasp::simbody

@@ -74,9 +74,14 @@ struct GroupSet {
 [[nodiscard]] inline std::string to_string(const GroupSet& s) {
   std::string r;
   for (const PrimitiveRun& g : s.groups) {
-    r += "[" + std::to_string(g.first);
-    if (g.last != g.first) r += "-" + std::to_string(g.last);
-    r += "]";
+    // appended piece by piece ("[" + std::to_string(..) trips GCC 12's -Wrestrict false positive)
+    r += '[';
+    r += std::to_string(g.first);
+    if (g.last != g.first) {
+      r += '-';
+      r += std::to_string(g.last);
+    }
+    r += ']';
   }
   return r;
 }

@@ -210,6 +210,10 @@ struct AnnealingOptionsTpl {
   S step = S(0.5);  ///< standard deviation of a log step
   S zero_probability = S(0.02);
   S revive_value = S(0.1);  ///< a zero coefficient a move revives starts here
+  /// Upper bound of a coefficient: the walk is multiplicative, and a penalty that only ever helps
+  /// (one that few objects incur) would otherwise drift without bound (to 2e7 in one run); at 100
+  /// any penalty of 0.05 or more already saturates the logistic.
+  S max_value = S(100);
   std::uint64_t seed = 1;
   RankObjectiveTpl<S> objective{};
 };
@@ -250,7 +254,7 @@ template <Scalar S>
     else if (next.w[i] <= S(0))
       next.w[i] = opt.revive_value;
     else
-      next.w[i] *= std::exp(opt.step * S(rng.normal()));
+      next.w[i] = std::min(opt.max_value, next.w[i] * std::exp(opt.step * S(rng.normal())));
     const S f = rank_objective(objects, next, opt.objective);
     if (f <= f_cur || rng.uniform() < std::exp(-(f - f_cur) / std::max(T, S(1e-300)))) {
       cur = next;

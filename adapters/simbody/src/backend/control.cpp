@@ -190,9 +190,9 @@ bool HandController::update(const HandInputs& in, std::vector<JointServo>& servo
       JointServo& base = servos[joint_of_entry_[es[0]]];
       const double rate =
           std::clamp(spec_.force_gain * (force_target_ - finger_forces_[f]), -spec_.close_rate, spec_.close_rate);
-      const double now = base.target.at(in.t);
+      const double now = base.target.at(in.t_targets);
       base.target.base = now;
-      base.target.t0 = in.t;
+      base.target.t0 = in.t_targets;
       base.target.rate = rate;
       base.target.goal = rate > 0 ? (base.limited ? base.q_max : now + 10) : (base.limited ? base.q_min : now - 10);
     }

@@ -46,6 +46,9 @@ struct JointServo {
 /// What the controller sees of the world at a sampling instant.
 struct HandInputs {
   double t = 0;
+  /// From when a continuous target change takes effect (>= t: the integrator's advanced time; a
+  /// change from t would alter forces CPodes has already integrated over, making them jump).
+  double t_targets = 0;
   const std::vector<double>* q = nullptr;            ///< every joint's angle, by q index
   const std::vector<char>* link_touches = nullptr;   ///< by link: does it touch the object
   const std::vector<double>* link_forces = nullptr;  ///< by link: N on the object (only when asked)

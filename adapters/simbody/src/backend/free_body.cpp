@@ -48,7 +48,7 @@ FreeFlight fly_free(const RigidBodySpec& b, const Eigen::Vector3d& w_W, double s
 
   CPodesIntegrator integ(system, CPodes::BDF, CPodes::Newton);
   integ.setAccuracy(1e-8);
-  integ.setInternalStepLimit(100000000);  // FINDINGS.md: the default of 500 ends stepTo early
+  integ.setInternalStepLimit(100000000);  // CPodes' default of 500 ends stepTo early
   integ.initialize(state);
   FreeFlight r;
   while (integ.getTime() < seconds) {

@@ -1,8 +1,8 @@
 // C++17 translation unit: object meshes fine enough for the elastic foundation (see ../bridge.hpp).
 //
 // Simbody's elastic foundation puts one spring at each face centroid, so a fingertip pressing a
-// coarse mesh feels nothing or a spike depending on where it lands (prototypes/simbody-contact,
-// FINDINGS.md). The mesh generators take a "resolution", not an edge length; here the resolution
+// coarse mesh feels nothing or a spike depending on where it lands (measured before the analytic
+// contact replaced it as the default). The mesh generators take a "resolution", not an edge length; here the resolution
 // is raised until the generated triangles' longest edge is within the bound.
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,4 @@
-// C++17 translation unit: Simbody's Visualizer on a SimulationBackend (see ../bridge.hpp for why C++17, and
-// prototypes/simbody-visualizer/FINDINGS.md for what was measured under Xvfb).
+// C++17 translation unit: Simbody's Visualizer on a SimulationBackend (see ../bridge.hpp for why C++17).
 //
 // Simbody 3.7's visualizer is a child process (fork + exec of simbody-visualizer) fed through a
 // pipe. What this file does about its habits:
@@ -304,7 +303,7 @@ struct Viewer::Impl {
     }
     busy_since = now_ns();
     try {
-      viz->report(scene.integrator->getState());
+      viz->report(scene.stepper->state());
     } catch (const std::exception& e) {
       busy_since = 0;
       fail("the visualizer stopped taking frames: " + one_line(e.what()));

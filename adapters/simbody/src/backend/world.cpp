@@ -1,6 +1,7 @@
 // C++17 translation unit: the robot, the object, the table and fixtures as one Simbody system
-// (see ../bridge.hpp for why this is C++17, and prototypes/simbody-contact/FINDINGS.md for the
-// measured choices: meshes for objects, analytic spheres for the robot, CPodes, vt = 1e-4).
+// (see ../bridge.hpp for why this is C++17). Contact is the analytic element of
+// analytic_contact.hpp, or Simbody's elastic foundation on object meshes as the reference; the
+// integrator is CPodes BDF/Newton driven by cpodes_stepper.hpp.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -111,11 +112,10 @@ struct SimulationBackend::Impl {
   std::vector<Added> added;
   std::vector<SurfaceOwner> owners;  // by ContactSurfaceIndex
 
-  std::unique_ptr<CPodesIntegrator> integ;
+  std::unique_ptr<detail::CPodesStepper> stepper;
   /// ContactModel::analytic: the contact element (owned by the force subsystem); null for mesh.
   const detail::AnalyticContact* analytic = nullptr;
   long restarts = 0;
-  long steps_before = 0, error_failures_before = 0, convergence_failures_before = 0;  // before the last restart
 
   // servo and hands (3.3)
   std::vector<detail::JointServo> servos;  // by q index
@@ -465,15 +465,15 @@ struct SimulationBackend::Impl {
     table_body.lockAt(s, settings.table ? 0.0 : kTableAway);
     if (!settings.gravity) gravity.disable(s);
 
-    integ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
-    integ->setAccuracy(settings.accuracy);
-    integ->setInternalStepLimit(settings.internal_step_limit);
-    if (settings.max_step > 0) integ->setMaximumStepSize(settings.max_step);
-    // every internal step comes back to step_to, which reads the contacts of the realized state
-    // there for free (an interpolated state would need a fresh contact search: about 1 ms for a
-    // box on the table)
-    integ->setReturnEveryInternalStep(true);
-    integ->initialize(s);
+    detail::CPodesStepper::Settings cs;
+    cs.accuracy = settings.accuracy;
+    cs.internal_step_limit = settings.internal_step_limit;
+    cs.max_step = settings.max_step;
+    cs.interpolate = settings.interpolate_reports;
+    // every internal step comes back to step_to, which samples the contacts of the state there
+    // (realized already); a step past the report time is interpolated back to it first
+    stepper = std::make_unique<detail::CPodesStepper>(system, cs);
+    stepper->initialize(s);
   }
 
   void build() {
@@ -512,21 +512,23 @@ struct SimulationBackend::Impl {
   /// The servo targets live outside the State, so the Dynamics cache is invalidated every time.
   template <class Edit>
   void restart(Edit edit) {
-    State s = integ->getState();
+    State s = stepper->state();
     edit(s);
     s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
-    // CPodesIntegrator's step and failure counts start again at initialize (its realizations do not)
-    steps_before += integ->getNumStepsTaken();
-    error_failures_before += integ->getNumErrorTestFailures();
-    convergence_failures_before += integ->getNumConvergenceTestFailures();
-    integ->initialize(s);
+    stepper->initialize(s);
     ++restarts;
   }
 
   /// After a change of the servo targets that keeps every target continuous in time (a ramp from
   /// where it is): the integrator goes on without a restart, its state's forces recomputed. A
   /// restart costs CPodes a new Jacobian (one evaluation per state) and a first-order start.
-  void refresh() { integ->updAdvancedState().invalidateAllCacheAtOrAbove(Stage::Dynamics); }
+  void refresh() { stepper->invalidate_dynamics(); }
+
+  /// From when a continuous target change (one followed by refresh()) takes effect: the
+  /// integrator's advanced time, which is past time() when the present state is interpolated. A
+  /// change from time() would alter the forces over an interval CPodes has already integrated,
+  /// a jump to its next step (10x the error-test failures of the under-arm replay, measured).
+  double change_time() const { return stepper->advanced_time(); }
 
   bool controllers_active() const {
     return std::any_of(hands.begin(), hands.end(), [](const detail::HandController& h) { return h.active(); });
@@ -607,7 +609,7 @@ struct SimulationBackend::Impl {
     if (forces) read_link_forces(analytic ? records : read_contacts());
     std::vector<double> q(num_q);
     for (const detail::JointServo& j : servos) q[q_of_link[j.link]] = links[j.link].getOneQ(s, MobilizerQIndex(0));
-    detail::HandInputs in{t, &q, &link_touches, forces ? &link_forces : nullptr};
+    detail::HandInputs in{t, change_time(), &q, &link_touches, forces ? &link_forces : nullptr};
     bool jumped = false;
     for (detail::HandController& h : hands) jumped = h.update(in, servos) || jumped;
     if (jumped || changed) restart([](State&) {});
@@ -636,7 +638,7 @@ struct SimulationBackend::Impl {
   }
 
   const State& realized(Stage stage) const {
-    const State& s = integ->getState();
+    const State& s = stepper->state();
     system.realize(s, stage);
     return s;
   }
@@ -748,7 +750,7 @@ SceneHandles scene_handles(const SimulationBackend& world) {
   const SimulationBackend::Impl& w = *world.impl_;
   SceneHandles h;
   h.system = &w.system;
-  h.integrator = w.integ.get();
+  h.stepper = w.stepper.get();
   h.robot = &w.robot;
   h.object = &w.object;
   h.settings = &w.settings;
@@ -814,23 +816,20 @@ bool SimulationBackend::table() const { return impl_->settings.table; }
 
 int SimulationBackend::step_to(double t_end) {
   Impl& w = *impl_;
-  const long steps0 = w.steps_before + w.integ->getNumStepsTaken();
+  const long steps0 = w.stepper->counts().steps;
   const double dt = w.settings.event_interval;
-  // stepTo may return early (the first call after initialize reports the start of the interval);
-  // loop until there, but not forever. stepTo returns after every internal step, and the contacts
-  // are sampled there. While a grasp controller acts the integrator also stops on the grid k dt
-  // of simulated time, never stepping past it (the controller changes its targets there).
+  // One internal step at a time, the contacts sampled after each. While a grasp controller acts
+  // the integrator also reports on the grid k dt of simulated time (the controller changes its
+  // targets there), interpolating back when a step passed it.
   int stalled = 0, retries = 0;
-  while (w.integ->getTime() < t_end) {
-    Integrator& integ = *w.integ;
-    const double before = integ.getTime();
+  while (w.stepper->time() < t_end) {
+    detail::CPodesStepper& stepper = *w.stepper;
+    const double before = stepper.time();
     const bool active = w.controllers_active();
     double t_next = t_end;
     if (active && dt > 0) t_next = std::min(t_end, (std::floor(before / dt + 1e-9) + 1) * dt);
-    // never past t_next: a state interpolated back from a step beyond it carries that step's
-    // friction anchors, and at rest CPodes' steps grow until one spans seconds
     try {
-      integ.stepTo(t_next, t_next);
+      stepper.step(t_next);
     } catch (const std::exception&) {
       // CPodes gave up (its error test failed down to its smallest step). Once per interval, start
       // it again from the last accepted state: a first-order start with a fresh Jacobian gets past
@@ -840,18 +839,18 @@ int SimulationBackend::step_to(double t_end) {
       continue;
     }
     w.sample();
-    stalled = integ.getTime() > before ? 0 : stalled + 1;
+    stalled = stepper.time() > before ? 0 : stalled + 1;
     if (stalled > 10)
       throw std::runtime_error("SimulationBackend::step_to: the integrator made no progress at t = " +
-                               std::to_string(before) + " s (" + integ.getMethodName() + ")");
+                               std::to_string(before) + " s");
   }
-  return static_cast<int>(w.steps_before + w.integ->getNumStepsTaken() - steps0);
+  return static_cast<int>(w.stepper->counts().steps - steps0);
 }
 
-double SimulationBackend::time() const { return impl_->integ->getTime(); }
+double SimulationBackend::time() const { return impl_->stepper->time(); }
 
 Eigen::VectorXd SimulationBackend::q() const {
-  const State& s = impl_->integ->getState();
+  const State& s = impl_->stepper->state();
   Eigen::VectorXd q(impl_->num_q);
   for (int i = 0; i < num_links(); ++i)
     if (impl_->q_of_link[i] >= 0) q[impl_->q_of_link[i]] = impl_->links[i].getOneQ(s, MobilizerQIndex(0));
@@ -904,7 +903,7 @@ void SimulationBackend::move_joints_to(const std::vector<int>& joints, const Eig
   if (values.size() != static_cast<Eigen::Index>(joints.size()))
     throw std::invalid_argument("SimulationBackend::move_joints_to: " + std::to_string(values.size()) +
                                 " targets for " + std::to_string(joints.size()) + " joints");
-  const double t = time();
+  const double t = seconds > 0 ? impl_->change_time() : time();
   for (std::size_t k = 0; k < joints.size(); ++k) {
     detail::JointTarget& target = impl_->servos.at(joints[k]).target;
     const double v = values[static_cast<Eigen::Index>(k)];
@@ -928,7 +927,7 @@ void SimulationBackend::set_joint_target(int joint, double q_d) {
 void SimulationBackend::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
   check_joints(q_d, impl_->num_q, "SimulationBackend::move_joints_to");
   if (!(seconds > 0)) return set_joint_targets(q_d);
-  const double t = time();
+  const double t = impl_->change_time();
   for (int j = 0; j < impl_->num_q; ++j) {
     detail::JointTarget& target = impl_->servos[j].target;
     const double speed = std::abs(q_d[j] - target.at(t)) / seconds;
@@ -961,7 +960,7 @@ void SimulationBackend::set_servo_gains(int joint, const ServoGains& gains) {
 ServoGains SimulationBackend::servo_gains(int joint) const { return impl_->servos.at(joint).gains; }
 
 Eigen::VectorXd SimulationBackend::servo_torques() const {
-  const State& s = impl_->integ->getState();
+  const State& s = impl_->stepper->state();
   Eigen::VectorXd tau(impl_->num_q);
   for (int j = 0; j < impl_->num_q; ++j) {
     const detail::JointServo& servo = impl_->servos[j];
@@ -1009,12 +1008,12 @@ void SimulationBackend::preshape(int hand) {
 }
 
 void SimulationBackend::grasp(int hand, GraspForce level) {
-  impl_->hands.at(hand).grasp(time(), level, impl_->servos);
+  impl_->hands.at(hand).grasp(impl_->change_time(), level, impl_->servos);
   impl_->refresh();  // every target ramps from where it is
 }
 
 void SimulationBackend::release(int hand) {
-  impl_->hands.at(hand).release(time(), impl_->servos);
+  impl_->hands.at(hand).release(impl_->change_time(), impl_->servos);
   impl_->refresh();  // every target ramps from where it is
 }
 
@@ -1064,12 +1063,13 @@ double SimulationBackend::object_mesh_max_edge() const { return impl_->object_ma
 int SimulationBackend::object_support_spheres() const { return impl_->support_spheres; }
 
 SimulationStatistics SimulationBackend::statistics() const {
-  const Integrator& integ = *impl_->integ;
+  const detail::StepperCounts c = impl_->stepper->counts();
   SimulationStatistics s;
-  s.steps = impl_->steps_before + integ.getNumStepsTaken();
-  s.realizations = integ.getNumRealizations();
-  s.error_test_failures = impl_->error_failures_before + integ.getNumErrorTestFailures();
-  s.convergence_failures = impl_->convergence_failures_before + integ.getNumConvergenceTestFailures();
+  s.steps = c.steps;
+  s.realizations = c.evaluations;
+  s.error_test_failures = c.error_test_failures;
+  s.convergence_failures = c.convergence_failures;
+  s.jacobians = c.jacobians;
   s.restarts = impl_->restarts;
   s.contact_evaluations = impl_->analytic ? impl_->analytic->evaluations() : 0;
   return s;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "../bridge.hpp"
+#include "cpodes_stepper.hpp"
 
 namespace wbgrasp::simbody::bridge::detail {
 
@@ -32,7 +33,7 @@ inline Pose from_simtk(const SimTK::Transform& X) {
 /// the SimulationBackend (valid while it lives; its Impl does not move when the SimulationBackend handle does).
 struct SceneHandles {
   const SimTK::MultibodySystem* system = nullptr;
-  const SimTK::Integrator* integrator = nullptr;  ///< getState(): the world's present state
+  const CPodesStepper* stepper = nullptr;  ///< state(): the world's present state
   const RobotSpec* robot = nullptr;
   const ObjectSpec* object = nullptr;
   const WorldSettings* settings = nullptr;

@@ -29,7 +29,7 @@ struct WorldOptions {
   /// The object meets the table through support spheres at its box corners and cylinder rims
   /// (true, fast; bridge::TableContact says what this approximates) or through its meshes (false).
   bool table_support_points = true;
-  double accuracy = 1e-3;  ///< the CPodes integrator's relative accuracy (FINDINGS.md)
+  double accuracy = 1e-3;  ///< the CPodes integrator's relative accuracy
 };
 
 /// The robot at its table with the object, its body frame the object frame O of 3.4.2, reset to

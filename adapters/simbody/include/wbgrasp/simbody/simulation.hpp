@@ -13,7 +13,7 @@
 // Contact is analytic by default (closed-form sphere-primitive and support-point contact, anchored
 // friction) or Simbody's mesh contact as the reference (bridge::ContactModel); the table top is the
 // plane z = 0, infinite in x and y (its front edge at y = 0 is not modelled); the integrator is
-// CPodes BDF/Newton.
+// CPodes BDF/Newton, driven directly (src/backend/cpodes_stepper.hpp).
 #pragma once
 
 #include <memory>
@@ -93,16 +93,8 @@ struct ContactEvent {
   PartId part;
 };
 
-/// What the integrator did since the world was built: counts, which do not depend on the machine's
-/// load (mirrors bridge::SimulationStatistics).
-struct SimulationStatistics {
-  long steps = 0;                 ///< integrator steps taken
-  long realizations = 0;          ///< evaluations of the equations of motion (Jacobian columns included)
-  long error_test_failures = 0;   ///< steps retried with a smaller step
-  long convergence_failures = 0;  ///< Newton iterations that did not converge
-  long restarts = 0;              ///< integrator restarts (a target jumped, a part touched or let go)
-  long contact_evaluations = 0;   ///< passes of the analytic contact force (0 with mesh contact)
-};
+/// What the integrator did since the world was built (specs.hpp).
+using SimulationStatistics = bridge::SimulationStatistics;
 
 /// The robot, one object, the table and any fixtures as one Simbody system with its integrator.
 /// A System/State pair behind one handle: const members read the current state; reset, the

@@ -194,6 +194,15 @@ struct WorldSettings {
   /// s, the integrator's longest step (0: none). At rest CPodes' steps grow without bound, and a
   /// contact that starts within a step of seconds is met late and deep.
   double max_step = 0.01;
+  /// true: CPodes steps freely and a report time it passed (step_to's end, a grasp controller's
+  /// sampling instant) gets a state interpolated back there; a continuous target change made then
+  /// takes effect from the integrator's own time, up to one step later. false: it stops at every
+  /// report time. Measured on the template replays (evaluations, true against false): 25k/26k,
+  /// 32k/55k, 26k/72k, 19k/20k, 26k/8k, 76k/50k, 175k/96k for templates 1 to 7; the hand closing on
+  /// a cylinder 17k/31k. Neither is uniformly better: stopping restarts CPodes' step-size
+  /// history every report; stepping freely meets the arm targets' kinks every 10 ms at longer
+  /// steps and fails CPodes' error test more often.
+  bool interpolate_reports = true;
   std::vector<FixtureSpec> fixtures;  ///< static obstacles
 
   // ---- the joint servo (3.3.1): tau = clamp(k_v (k_p (q_d - q) - u), -effort, effort)
@@ -312,6 +321,7 @@ struct SimulationStatistics {
   long realizations = 0;          ///< evaluations of the equations of motion (Jacobian columns included)
   long error_test_failures = 0;   ///< steps CPodes retried with a smaller step
   long convergence_failures = 0;  ///< Newton iterations that did not converge
+  long jacobians = 0;             ///< finite-difference Jacobians CPodes built (one evaluation per state each)
   long restarts = 0;              ///< integrator restarts (a target jumped, a part touched or let go)
   long contact_evaluations = 0;   ///< passes of the analytic contact element's force
 };
