@@ -24,8 +24,6 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Boost 1.70 REQUIRED)
-find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(nanoflann 1.4 REQUIRED)  # selection/nearest_features.hpp: the k-d tree (header-only)
 
@@ -36,8 +34,16 @@ set_target_properties(wbgrasp_core PROPERTIES EXPORT_NAME core)
 target_compile_features(wbgrasp_core INTERFACE cxx_std_20)
 target_include_directories(wbgrasp_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(wbgrasp_core INTERFACE Eigen3::Eigen Boost::headers NLopt::nlopt nlohmann_json::nlohmann_json
-                                            nanoflann::nanoflann)
+# The link interface is what the headers include, no more (a check in tests/ keeps it so):
+# Boost.Graph and NLopt join it with the stages that use them (trajectories, adjustment).
+target_link_libraries(wbgrasp_core INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann)
+# the layering rule and the link interface, checked on every configure (cmake/check_layers.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+                        "-DLINKED=Eigen3;nlohmann_json;nanoflann" -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+                RESULT_VARIABLE _layers_rc ERROR_VARIABLE _layers_err)
+if(NOT _layers_rc EQUAL 0)
+  message(FATAL_ERROR "${_layers_err}")
+endif()
 
 # ---- wbgrasp::simbody: the simulator adapter ---------------------------------------------------
 if(WBGRASP_BUILD_SIMBODY)

@@ -68,3 +68,20 @@ foreach(_src ${_fail_srcs})
   endforeach()
   set_tests_properties("failtest: ${_n} ko" PROPERTIES PASS_REGULAR_EXPRESSION "${_expect}")
 endforeach()
+
+# ---- layering (cmake/check_layers.cmake): the tree passes, and a deliberate upward include fails
+# with the line that names it. The same check runs at configure time (CMakeLists.txt).
+set(_core_links Eigen3 nlohmann_json nanoflann)
+add_test(NAME "layering: every header includes only its own and lower modules, the core links what they include"
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include "-DLINKED=${_core_links}"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME "layering: an upward include (geometry including io) fails the check"
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failtest/layering/include
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties("layering: an upward include (geometry including io) fails the check" PROPERTIES
+  PASS_REGULAR_EXPRESSION "wbgrasp/geometry/upward.hpp: geometry \\(layer 2\\) includes io \\(layer 7\\)")
+add_test(NAME "layering: a core linking a library no header includes fails the check"
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include "-DLINKED=${_core_links};Boost"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties("layering: a core linking a library no header includes fails the check" PROPERTIES
+  PASS_REGULAR_EXPRESSION "wbgrasp::core links Boost, which no header includes")

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "wbgrasp/concepts/robot.hpp"
-#include "wbgrasp/robot/body_part.hpp"
+#include "wbgrasp/concepts/body_part.hpp"
 #include "wbgrasp/robot/forward_kinematics.hpp"
 #include "wbgrasp/robot/inverse_kinematics.hpp"
 #include "wbgrasp/robot/robot_data.hpp"

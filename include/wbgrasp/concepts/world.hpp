@@ -14,7 +14,7 @@
 #include <ranges>
 
 #include "wbgrasp/concepts/geometry.hpp"
-#include "wbgrasp/robot/body_part.hpp"
+#include "wbgrasp/concepts/body_part.hpp"
 
 namespace wbgrasp {
 

@@ -24,7 +24,7 @@
 
 #include "wbgrasp/concepts/world.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
-#include "wbgrasp/robot/body_part.hpp"
+#include "wbgrasp/concepts/body_part.hpp"
 
 namespace wbgrasp {
 

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "wbgrasp/concepts/world.hpp"
-#include "wbgrasp/robot/body_part.hpp"
+#include "wbgrasp/concepts/body_part.hpp"
 
 namespace wbgrasp {
 

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "wbgrasp/base/messages.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
 
 namespace wbgrasp::io {
@@ -25,17 +26,7 @@ namespace wbgrasp::io {
 /// reports the first offending key as it appears in the file.
 using Json = nlohmann::ordered_json;
 
-/// The shortest decimal text that reads back as exactly v ("0.02", "267", "1e-05"); "nan",
-/// "inf" and "-inf" for non-finite values (which no io file may hold, but messages may show).
-/// Negative zero is "-0.0": JSON readers take "-0" for the integer 0 and would lose its sign.
-inline std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (v == 0 && std::signbit(v)) return "-0.0";
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return {buf.data(), r.ptr};
-}
+using wbgrasp::format_number;
 
 /// The degrees to write for an angle held in radians: the shortest decimal d with
 /// deg_to_rad(d) == radians exactly, so that reading the file gives back the same bits. Not every
@@ -99,23 +90,7 @@ inline std::string key_path(std::string_view parent, std::string_view key) {
   return parent.empty() ? std::string(key) : std::string(parent) + "." + std::string(key);
 }
 
-/// The JSON path of element `index` of the array at `parent`.
-inline std::string index_path(std::string_view parent, std::size_t index) {
-  return std::string(parent) + "[" + std::to_string(index) + "]";
-}
-
-/// "<source>: <path>: <what>", or "<source>: <what>" for the document itself, on one line.
-inline std::string located(std::string_view source, std::string_view path, std::string_view what) {
-  std::string s(source);
-  s += ": ";
-  if (!path.empty()) {
-    s += path;
-    s += ": ";
-  }
-  s += what;
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
+using wbgrasp::index_path;
+using wbgrasp::located;
 
 }  // namespace wbgrasp::io

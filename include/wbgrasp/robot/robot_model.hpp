@@ -40,7 +40,7 @@
 #include <vector>
 
 #include "wbgrasp/concepts/geometry.hpp"
-#include "wbgrasp/robot/body_part.hpp"
+#include "wbgrasp/concepts/body_part.hpp"
 
 namespace wbgrasp {
 

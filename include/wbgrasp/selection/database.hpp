@@ -46,8 +46,9 @@
 
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
-#include "wbgrasp/io/object_json.hpp"
-#include "wbgrasp/io/result.hpp"
+#include "wbgrasp/base/messages.hpp"
+#include "wbgrasp/base/result.hpp"
+#include "wbgrasp/geometry/validate_object.hpp"
 #include "wbgrasp/selection/features.hpp"
 #include "wbgrasp/selection/nearest_features.hpp"
 
@@ -157,19 +158,19 @@ class TemplateDatabase {
   /// A database built at once: the templates (each adds its object as a template entry), then the
   /// entries, the scaling fitted and the index built once. The errors are add_template's and
   /// add's, their source "<source>: templates[i]" or "<source>: entries[i]".
-  [[nodiscard]] static io::Result<TemplateDatabase> make(std::vector<GraspSequence> templates,
+  [[nodiscard]] static Result<TemplateDatabase> make(std::vector<GraspSequence> templates,
                                                          std::vector<DatabaseEntry> entries,
                                                          FeatureScaling scaling = FeatureScaling::log,
                                                          std::string_view source = "database") {
     TemplateDatabase db(scaling);
     db.deferred_ = true;
     for (std::size_t i = 0; i < templates.size(); ++i)
-      if (io::Result<void> r =
-              db.add_template(std::move(templates[i]), io::located(source, "", io::index_path("templates", i)));
+      if (Result<void> r =
+              db.add_template(std::move(templates[i]), located(source, "", index_path("templates", i)));
           !r)
         return r.error();
     for (std::size_t i = 0; i < entries.size(); ++i)
-      if (io::Result<void> r = db.add(std::move(entries[i]), io::located(source, "", io::index_path("entries", i))); !r)
+      if (Result<void> r = db.add(std::move(entries[i]), located(source, "", index_path("entries", i))); !r)
         return r.error();
     db.deferred_ = false;
     db.refit();
@@ -178,15 +179,15 @@ class TemplateDatabase {
 
   /// Adds a template grasp and its object (the sequence's, as a template entry). Fails if it has
   /// no template id, if the database has that id already, or if its object breaks a rule of the
-  /// object format (io::validate_object). `source` names it in messages.
+  /// object format (validate_object). `source` names it in messages.
   /// @return success, or an Error "<source>: template: ..." / "<source>: object.<path>: ...".
-  io::Result<void> add_template(GraspSequence t, std::string_view source = "template") {
-    if (!t.template_id) return io::Error{io::located(source, "template", "missing (a template grasp needs its id)")};
+  Result<void> add_template(GraspSequence t, std::string_view source = "template") {
+    if (!t.template_id) return Error{located(source, "template", "missing (a template grasp needs its id)")};
     const int id = *t.template_id;
     if (find_template(id) != nullptr)
-      return io::Error{io::located(source, "template", "already in the database, got " + std::to_string(id))};
+      return Error{located(source, "template", "already in the database, got " + std::to_string(id))};
     const std::string object_source = std::string(source) + ": object";
-    io::Result<std::array<FeatureVector, 3>> f = entry_features(t.object, object_source);
+    Result<std::array<FeatureVector, 3>> f = entry_features(t.object, object_source);
     if (!f) return f.error();
     DatabaseEntry e{t.object, id, EntrySource::template_object};
     templates_.push_back(std::move(t));
@@ -199,15 +200,15 @@ class TemplateDatabase {
   /// if the entry claims to be a template object (those come with add_template), or if the
   /// object breaks a rule of the object format.
   /// @return success, or an Error "<source>: template: ..." / "<source>: source: ..." / "<source>: <path>: ...".
-  io::Result<void> add(DatabaseEntry e, std::string_view source = "entry") {
+  Result<void> add(DatabaseEntry e, std::string_view source = "entry") {
     if (find_template(e.template_id) == nullptr)
-      return io::Error{io::located(
+      return Error{located(
           source, "template", "no template grasp with this id in the database, got " + std::to_string(e.template_id))};
     if (e.source == EntrySource::template_object)
-      return io::Error{io::located(source, "source",
+      return Error{located(source, "source",
                                    "must be \"example\" or \"learned\" (template objects come with their "
                                    "templates), got \"template\"")};
-    io::Result<std::array<FeatureVector, 3>> f = entry_features(e.object, source);
+    Result<std::array<FeatureVector, 3>> f = entry_features(e.object, source);
     if (!f) return f.error();
     append(std::move(e), f.value());
     return {};
@@ -261,13 +262,13 @@ class TemplateDatabase {
   /// name is the message's source).
   /// Complexity: O(n + k log k) by brute force; with the trees about O(T log n + k log k) for T
   /// templates and k = 3 max_entries nearest vectors (the entries' list).
-  [[nodiscard]] io::Result<TemplateRanking> rank(const PlacedObject& o, const RankRequest& request = {}) const {
+  [[nodiscard]] Result<TemplateRanking> rank(const PlacedObject& o, const RankRequest& request = {}) const {
     const std::string source = o.model.name.empty() ? "object" : o.model.name;
-    if (io::Result<void> v = io::validate_object(o.model, source); !v) return v.error();
+    if (Result<void> v = validate_object(o.model, source); !v) return v.error();
     TemplateRanking out;
     out.features = features(o);
     if (!out.features.allFinite())
-      return io::Error{io::located(source, "primitives", "too large: its mass or inertia overflows")};
+      return Error{located(source, "primitives", "too large: its mass or inertia overflows")};
     out.scaled = scaler_(out.features);
     const std::size_t n = vector_count();
     const std::size_t wanted = std::min(request.max_entries, entries_.size());
@@ -315,20 +316,20 @@ class TemplateDatabase {
   }
 
   /// rank(place_on_table(m), request).
-  [[nodiscard]] io::Result<TemplateRanking> rank(const ObjectModel& m, const RankRequest& request = {}) const {
-    if (io::Result<void> v = io::validate_object(m, m.name.empty() ? "object" : m.name); !v) return v.error();
+  [[nodiscard]] Result<TemplateRanking> rank(const ObjectModel& m, const RankRequest& request = {}) const {
+    if (Result<void> v = validate_object(m, m.name.empty() ? "object" : m.name); !v) return v.error();
     return rank(place_on_table(m), request);
   }
 
  private:
   /// The three vectors of an object, or an Error: it breaks a rule of the object format, or its
   /// features overflow (sizes so large that the mass or inertia is not a finite double).
-  static io::Result<std::array<FeatureVector, 3>> entry_features(const ObjectModel& m, std::string_view source) {
-    if (io::Result<void> v = io::validate_object(m, source); !v) return v.error();
+  static Result<std::array<FeatureVector, 3>> entry_features(const ObjectModel& m, std::string_view source) {
+    if (Result<void> v = validate_object(m, source); !v) return v.error();
     const std::array<FeatureVector, 3> f = rotated_features(place_on_table(m));
     for (const FeatureVector& v : f)
       if (!v.allFinite())
-        return io::Error{io::located(source, "primitives", "too large: its mass or inertia overflows")};
+        return Error{located(source, "primitives", "too large: its mass or inertia overflows")};
     return f;
   }
 
