@@ -46,8 +46,9 @@ TEST_CASE("solve_arm_ik: recovers reachable palm and elbow targets") {
         worst_iterations = std::max(worst_iterations, res.iterations);
         if (!res.reached()) continue;
         ++reached;
-        CHECK(res.palm_error < 1e-3);
-        CHECK(res.elbow_error < 1e-3);
+        // the README's figure: within 0.1 mm and 1 mrad
+        CHECK(res.palm_error < 1e-4);
+        CHECK(res.elbow_error < 1e-4);
         if (orientation) CHECK(res.orientation_error < 1e-3);
         // the data holds the answer
         CHECK((palm_point(m, d, s) - t.palm).norm() == doctest::Approx(res.palm_error).epsilon(1e-6));
@@ -55,7 +56,7 @@ TEST_CASE("solve_arm_ik: recovers reachable palm and elbow targets") {
     }
     MESSAGE("IK reached ", reached, " of ", total, " (orientation ", orientation, "), worst ", worst_iterations,
             " evaluations");
-    CHECK(reached >= 0.95 * total);
+    CHECK(reached == total);  // the README's 200 of 200
   }
 }
 

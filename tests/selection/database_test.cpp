@@ -155,7 +155,9 @@ TEST_CASE("TemplateDatabase: leave one out: each example object ranked by the da
     }
     MESSAGE("scaling " << name_of(s) << ": leave-one-out " << correct << " of 21 example objects"
                        << (wrong.empty() ? std::string() : "; wrong:" + wrong));
-    CHECK(correct >= 10);
+    // the README's figures: log and log_standardised place all 21, raw and standardised 20
+    const bool log_like = s == FeatureScaling::log || s == FeatureScaling::log_standardised;
+    CHECK(correct == (log_like ? 21 : 20));
   }
 }
 

@@ -154,10 +154,10 @@ TEST_CASE("World servo: 11.3 N m holds 2 kg at 0.5 m and lets 6 kg fall") {
   double sag = 0, torque = 0;
   CHECK(run(2.0, 2.0, &sag, &torque) < 0);
   std::printf("servo strength: 2 kg sags %.2e rad, torque %.3f N m (m g l = %.3f)\n", sag, torque, 2 * 9.81 * length);
-  CHECK(sag < 0.05);
+  CHECK(sag == doctest::Approx(0.9e-3).epsilon(0.1));  // the README's 0.9 mrad
   CHECK(torque == doctest::Approx(2 * 9.81 * length).epsilon(0.01));
   const double t_fall = run(6.0, 2.0, &sag, &torque);
   std::printf("servo strength: 6 kg passes 0.5 rad at %.3f s\n", t_fall);
   CHECK(t_fall > 0);
-  CHECK(t_fall < 2.0);
+  CHECK(t_fall == doctest::Approx(0.30).epsilon(0.05));  // the README's 0.30 s
 }
