@@ -140,8 +140,6 @@ std::vector<PartTouch> Simulation::touching_parts() const {
 int Simulation::object_mesh_faces() const { return world_->object_mesh_faces(); }
 double Simulation::object_mesh_max_edge() const { return world_->object_mesh_max_edge(); }
 int Simulation::object_support_spheres() const { return world_->object_support_spheres(); }
-SimulationStatistics Simulation::statistics() const {
-  return world_->statistics();
-}
+SimulationStatistics Simulation::statistics() const { return world_->statistics(); }
 
 }  // namespace wbgrasp::simbody

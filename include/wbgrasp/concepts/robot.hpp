@@ -29,8 +29,8 @@
 #include <concepts>
 #include <vector>
 
-#include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/concepts/body_part.hpp"
+#include "wbgrasp/concepts/geometry.hpp"
 
 namespace wbgrasp {
 

@@ -13,8 +13,8 @@
 #include <concepts>
 #include <ranges>
 
-#include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/concepts/body_part.hpp"
+#include "wbgrasp/concepts/geometry.hpp"
 
 namespace wbgrasp {
 

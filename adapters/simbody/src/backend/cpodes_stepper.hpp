@@ -35,9 +35,9 @@ struct StepperCounts {
 class CPodesStepper {
  public:
   struct Settings {
-    double accuracy = 1e-3;          ///< relative tolerance; the absolute one is a tenth of it
+    double accuracy = 1e-3;  ///< relative tolerance; the absolute one is a tenth of it
     int internal_step_limit = 100000000;
-    double max_step = 0;             ///< s; 0: no limit
+    double max_step = 0;  ///< s; 0: no limit
     /// Step freely and interpolate back to report times (true), or stop at each (false); see
     /// WorldSettings::interpolate_reports.
     bool interpolate = true;
@@ -87,7 +87,7 @@ class CPodesStepper {
   std::unique_ptr<Rhs> rhs_;
   std::unique_ptr<SimTK::CPodes> cpodes_;
   SimTK::Vector y_, ydot_, y_accepted_;
-  SimTK::State report_;       ///< state() when interpolated_
+  SimTK::State report_;  ///< state() when interpolated_
   bool interpolated_ = false;
   StepperCounts before_;  ///< CPodes' counters of the CPodes objects of earlier restarts
   mutable long evaluations_ = 0;

@@ -841,8 +841,8 @@ int SimulationBackend::step_to(double t_end) {
     w.sample();
     stalled = stepper.time() > before ? 0 : stalled + 1;
     if (stalled > 10)
-      throw std::runtime_error("SimulationBackend::step_to: the integrator made no progress at t = " +
-                               std::to_string(before) + " s");
+      throw std::runtime_error(
+          "SimulationBackend::step_to: the integrator made no progress at t = " + std::to_string(before) + " s");
   }
   return static_cast<int>(w.stepper->counts().steps - steps0);
 }
