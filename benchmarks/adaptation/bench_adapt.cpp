@@ -35,6 +35,8 @@
 #include "fixtures.hpp"
 #include "wbgrasp/adaptation/adapt.hpp"
 #include "wbgrasp/io/adaptation_json.hpp"
+#include "wbgrasp/io/database_json.hpp"
+#include "wbgrasp/io/learning_set.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 
@@ -409,5 +411,24 @@ void BM_AdaptPiece_ArmFitOwnJar(benchmark::State& state) {
   state.counters["collision_initial_mm"] = 1000 * fit.collision_initial;
 }
 BENCHMARK(BM_AdaptPiece_ArmFitOwnJar)->Unit(benchmark::kMicrosecond);
+
+/// Learning the quality coefficients (6.6) as `wbgrasp learn` does: 20,000 annealing steps from
+/// all-ones over the shipped labels' 35 objects (their candidates scored once, outside the timing).
+/// The README's learning time.
+void BM_LearnCoefficients(benchmark::State& state) {
+  const io::LabelsFile labels = io::read_labels(data_dir / "adaptation" / "labels.json").value();
+  const TemplateDatabase db = io::read_database(data_dir / "database.json").value();
+  const io::LearningSet set = io::assemble_learning_set(labels, "labels.json", db, bench::humanoid()).value();
+  const std::span<const LabelledObject> objects(set.objects);
+  AnnealingResult r;
+  for (auto _ : state) {
+    r = learn_coefficients(objects, io::all_ones_coefficients(), AnnealingOptions{});
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["objects"] = static_cast<double>(set.objects.size());
+  state.counters["best_acceptable"] =
+      static_cast<double>(objects_with_best_at_least(objects, r.coefficients, CandidateLabel::acceptable));
+}
+BENCHMARK(BM_LearnCoefficients)->Unit(benchmark::kMillisecond);
 
 }  // namespace

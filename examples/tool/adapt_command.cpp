@@ -12,11 +12,13 @@
 // sequence mapped onto the object through the best candidate (a grasp-sequence file, atomically).
 //
 //   wbgrasp learn [--labels FILE] [--database FILE] [--robot FILE] [--out FILE] [--iterations N] [--seed S]
+//                 [--leave-one-out]
 //
 // Scores every candidate of every labelled object (examples/data/adaptation/labels.json by
 // default) against its labelled template, then anneals the coefficients on the rank-order
 // objective from all-ones, and writes them (default: print only). Exit 1 if some object's best
-// candidate is labelled unacceptable with the learned coefficients.
+// candidate is labelled unacceptable with the learned coefficients. --leave-one-out also judges
+// the learning out of sample: each object ranked by coefficients learned on all the others.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -31,6 +33,7 @@
 #include "wbgrasp/adaptation/adapt.hpp"
 #include "wbgrasp/io/adaptation_json.hpp"
 #include "wbgrasp/io/database_json.hpp"
+#include "wbgrasp/io/learning_set.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
@@ -80,6 +83,123 @@ void for_each_mapped_contact(const GraspSequence& s,
   }
 }
 
+/// The adaptation's options: the coefficients file's group sets unless --group-sets names others.
+std::optional<AdaptOptions> adapt_options_or_report(const AdaptCommandOptions& opt, const io::CoefficientsFile& c) {
+  AdaptOptions ao;
+  ao.match.rules = c.group_sets;
+  if (opt.group_sets.empty()) return ao;
+  const auto r = group_set_rules_from_name(opt.group_sets);
+  if (!r) {
+    report("--group-sets: must be thesis, contiguous-runs or with-gaps, got " + io::json_string(opt.group_sets));
+    return std::nullopt;
+  }
+  ao.match.rules = *r;
+  return ao;
+}
+
+/// The template: --template's, else the database's choice (5.3); nullptr after reporting why none.
+const GraspSequence* template_or_report(const AdaptCommandOptions& opt, const TemplateDatabase& db,
+                                        const PlacedObject& placed, int& template_id) {
+  template_id = opt.template_id;
+  if (template_id == 0) {
+    io::Result<TemplateRanking> ranked = db.rank(placed);
+    if (!ranked || !ranked.value().selected()) {
+      report(opt.object + ": no template can be selected" + (ranked ? "" : ": " + ranked.error().message));
+      return nullptr;
+    }
+    template_id = *ranked.value().selected();
+  }
+  const GraspSequence* templ = db.find_template(template_id);
+  if (templ == nullptr)
+    report("--template: no template " + std::to_string(template_id) + " in the database " + opt.database);
+  return templ;
+}
+
+/// What the mapped sequence file says of where it came from (inputs by file name).
+SequenceProvenance adapt_provenance(const AdaptCommandOptions& opt, int template_id, const GraspSequence& templ,
+                                    const AdaptOptions& ao, std::size_t candidates) {
+  namespace fs = std::filesystem;
+  SequenceProvenance p;
+  p.tool = "wbgrasp " WBGRASP_VERSION " adapt";
+  p.source = "template " + std::to_string(template_id) + " (" + templ.name + ") of " +
+             fs::path(opt.database).filename().string();
+  p.object = fs::path(opt.object).filename().string();
+  p.robot = fs::path(opt.robot).filename().string();
+  p.settings = "candidate 1 of " + std::to_string(candidates) + " by quality, " + std::string(name_of(ao.match.rules)) +
+               " group sets, coefficients " + fs::path(opt.coefficients).filename().string();
+  return p;
+}
+
+/// What run_adapt found, for printing.
+struct AdaptRun {
+  const AdaptCommandOptions& opt;
+  const ObjectModel& object;
+  int template_id;
+  const GraspSequence& templ;
+  const AdaptOptions& options;
+  const Adaptation& adaptation;
+  const GraspSequence& mapped;
+  double ms;
+};
+
+void print_adapt_json(const AdaptRun& r) {
+  Json cands = Json::array();
+  for (std::size_t i = 0; i < r.adaptation.candidates.size(); ++i) {
+    const AdaptationCandidate& c = r.adaptation.candidates[i];
+    cands.push_back({{"rank", i + 1},
+                     {"index", c.index},
+                     {"template_groups", to_string(c.match.template_groups)},
+                     {"object_groups", to_string(c.match.object_groups)},
+                     {"rotation_deg", degrees_of(c.match.rotation)},
+                     {"flipped", c.match.flipped},
+                     {"quality", c.quality},
+                     {"penalties", penalties_json(c.penalties)}});
+  }
+  Json contacts = Json::array();
+  for_each_mapped_contact(r.mapped, [&](std::size_t k, const KeyframeContact& c) {
+    Json j = contact_json(c, r.mapped.keyframes[k].X_WO);
+    j["keyframe"] = k;
+    contacts.push_back(j);
+  });
+  const Json doc{{"file", r.opt.object},
+                 {"name", r.object.name},
+                 {"template", r.template_id},
+                 {"template_name", r.templ.name},
+                 {"group_sets", name_of(r.options.match.rules)},
+                 {"candidate_count", r.adaptation.candidates.size()},
+                 {"arm_fits", r.adaptation.arm_fits},
+                 {"milliseconds", r.ms},
+                 {"candidates", cands},
+                 {"best_contacts", contacts}};
+  std::cout << doc.dump(2) << "\n";
+}
+
+void print_adapt_text(const AdaptRun& r) {
+  const std::vector<AdaptationCandidate>& cands = r.adaptation.candidates;
+  const std::size_t shown = std::min(r.opt.top, cands.size());
+  std::cout << r.object.name << " (" << r.opt.object << "): template " << r.template_id << " " << r.templ.name << ", "
+            << cands.size() << " candidates (" << name_of(r.options.match.rules) << " group sets), " << num(r.ms)
+            << " ms\n";
+  std::cout << "rank  quality   template -> object   rot  flip   penalties (1-10)\n";
+  for (std::size_t i = 0; i < shown; ++i) {
+    const AdaptationCandidate& c = cands[i];
+    char line[160];
+    std::snprintf(line, sizeof line, "%4zu  %.6f  %8s -> %-8s  %4d  %-5s ", i + 1, c.quality,
+                  to_string(c.match.template_groups).c_str(), to_string(c.match.object_groups).c_str(),
+                  degrees_of(c.match.rotation), c.match.flipped ? "yes" : "no");
+    std::cout << line;
+    for (double v : c.penalties.values) std::cout << " " << num(v);
+    std::cout << "\n";
+  }
+  if (shown < cands.size()) std::cout << "  ... " << cands.size() - shown << " more (--top, --json)\n";
+  std::cout << "mapped contacts of the best candidate (object frame; world at the keyframe's guessed pose):\n";
+  for_each_mapped_contact(r.mapped, [&](std::size_t k, const KeyframeContact& c) {
+    std::cout << "  keyframe " << k << "  " << name_of(c.part) << "  p_O " << vec(c.p_O) << "  p_W "
+              << vec(r.mapped.keyframes[k].X_WO * c.p_O) << "\n";
+  });
+  if (!r.opt.out.empty()) std::cout << "wrote " << r.opt.out << "\n";
+}
+
 int run_adapt(const AdaptCommandOptions& opt) {
   const std::optional<ObjectModel> m = read_or_report(io::read_object(opt.object));
   if (!m) return exit_bad_input;
@@ -89,100 +209,33 @@ int run_adapt(const AdaptCommandOptions& opt) {
   if (!coeffs) return exit_bad_input;
   const std::optional<RobotModel> robot = read_or_report(io::read_robot(opt.robot));
   if (!robot) return exit_bad_input;
-  AdaptOptions ao;
-  ao.match.rules = coeffs->group_sets;
-  if (!opt.group_sets.empty()) {
-    const auto r = group_set_rules_from_name(opt.group_sets);
-    if (!r) {
-      report("--group-sets: must be thesis, contiguous-runs or with-gaps, got " + io::json_string(opt.group_sets));
-      return exit_bad_input;
-    }
-    ao.match.rules = *r;
-  }
+  const std::optional<AdaptOptions> ao = adapt_options_or_report(opt, *coeffs);
+  if (!ao) return exit_bad_input;
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
   const PlacedObject placed = place_on_table(*m);
-  int template_id = opt.template_id;
-  if (template_id == 0) {
-    io::Result<TemplateRanking> ranked = db->rank(placed);
-    if (!ranked || !ranked.value().selected()) {
-      report(opt.object + ": no template can be selected" + (ranked ? "" : ": " + ranked.error().message));
-      return exit_bad_input;
-    }
-    template_id = *ranked.value().selected();
-  }
-  const GraspSequence* templ = db->find_template(template_id);
-  if (templ == nullptr) {
-    report("--template: no template " + std::to_string(template_id) + " in the database " + opt.database);
-    return exit_bad_input;
-  }
+  int template_id = 0;
+  const GraspSequence* templ = template_or_report(opt, *db, placed, template_id);
+  if (templ == nullptr) return exit_bad_input;
   const auto t0 = std::chrono::steady_clock::now();
-  const Adaptation a = adapt_candidates(*robot, *templ, placed, coeffs->coefficients, ao);
+  const Adaptation a = adapt_candidates(*robot, *templ, placed, coeffs->coefficients, *ao);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (a.candidates.empty()) {
     report(opt.object + ": no candidate alignment with template " + std::to_string(template_id));
     return exit_failed;
   }
-  const GraspSequence mapped = map_sequence(*robot, *templ, placed, a.candidates.front().match);
+  GraspSequence mapped = map_sequence(*robot, *templ, placed, a.candidates.front().match);
+  mapped.provenance = adapt_provenance(opt, template_id, *templ, *ao, a.candidates.size());
   if (!opt.out.empty()) {
     if (auto w = io::write_sequence(opt.out, mapped); !w) {
       report(w.error().message);
       return exit_failed;
     }
   }
-  const std::size_t shown = std::min(opt.top, a.candidates.size());
-  if (opt.json) {
-    Json cands = Json::array();
-    for (std::size_t i = 0; i < a.candidates.size(); ++i) {
-      const AdaptationCandidate& c = a.candidates[i];
-      cands.push_back({{"rank", i + 1},
-                       {"index", c.index},
-                       {"template_groups", to_string(c.match.template_groups)},
-                       {"object_groups", to_string(c.match.object_groups)},
-                       {"rotation_deg", degrees_of(c.match.rotation)},
-                       {"flipped", c.match.flipped},
-                       {"quality", c.quality},
-                       {"penalties", penalties_json(c.penalties)}});
-    }
-    Json contacts = Json::array();
-    for_each_mapped_contact(mapped, [&](std::size_t k, const KeyframeContact& c) {
-      Json j = contact_json(c, mapped.keyframes[k].X_WO);
-      j["keyframe"] = k;
-      contacts.push_back(j);
-    });
-    const Json doc{{"file", opt.object},
-                   {"name", m->name},
-                   {"template", template_id},
-                   {"template_name", templ->name},
-                   {"group_sets", name_of(ao.match.rules)},
-                   {"candidate_count", a.candidates.size()},
-                   {"arm_fits", a.arm_fits},
-                   {"milliseconds", ms},
-                   {"candidates", cands},
-                   {"best_contacts", contacts}};
-    std::cout << doc.dump(2) << "\n";
-    return finish_output();
-  }
-  std::cout << m->name << " (" << opt.object << "): template " << template_id << " " << templ->name << ", "
-            << a.candidates.size() << " candidates (" << name_of(ao.match.rules) << " group sets), " << num(ms)
-            << " ms\n";
-  std::cout << "rank  quality   template -> object   rot  flip   penalties (1-10)\n";
-  for (std::size_t i = 0; i < shown; ++i) {
-    const AdaptationCandidate& c = a.candidates[i];
-    char line[160];
-    std::snprintf(line, sizeof line, "%4zu  %.6f  %8s -> %-8s  %4d  %-5s ", i + 1, c.quality,
-                  to_string(c.match.template_groups).c_str(), to_string(c.match.object_groups).c_str(),
-                  degrees_of(c.match.rotation), c.match.flipped ? "yes" : "no");
-    std::cout << line;
-    for (double v : c.penalties.values) std::cout << " " << num(v);
-    std::cout << "\n";
-  }
-  if (shown < a.candidates.size()) std::cout << "  ... " << a.candidates.size() - shown << " more (--top, --json)\n";
-  std::cout << "mapped contacts of the best candidate (object frame; world at the keyframe's guessed pose):\n";
-  for_each_mapped_contact(mapped, [&](std::size_t k, const KeyframeContact& c) {
-    std::cout << "  keyframe " << k << "  " << name_of(c.part) << "  p_O " << vec(c.p_O) << "  p_W "
-              << vec(mapped.keyframes[k].X_WO * c.p_O) << "\n";
-  });
-  if (!opt.out.empty()) std::cout << "wrote " << opt.out << "\n";
+  const AdaptRun run{opt, *m, template_id, *templ, *ao, a, mapped, ms};
+  if (opt.json)
+    print_adapt_json(run);
+  else
+    print_adapt_text(run);
   return finish_output();
 }
 
@@ -193,7 +246,19 @@ struct LearnCommandOptions {
   std::string out;
   int iterations = 20000;
   std::uint64_t seed = 1;
+  bool leave_one_out = false;
 };
+
+/// The learning judged out of sample: each object ranked by coefficients learned on the others.
+void print_leave_one_out(const std::vector<LabelledObject>& objects, const std::vector<std::string>& names,
+                         const QualityCoefficients& start, const AnnealingOptions& an) {
+  const LeaveOneOut l = leave_one_out(std::span<const LabelledObject>(objects), start, an);
+  std::cout << "leave-one-out (learned on " << objects.size() - 1 << ", the left-out object ranked): best candidate "
+            << "acceptable or optimal for " << l.acceptable << " of " << objects.size() << ", optimal for "
+            << l.optimal << "\n";
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (l.best[i] == CandidateLabel::unacceptable) std::cout << "  unacceptable best when left out: " << names[i] << "\n";
+}
 
 int run_learn(const LearnCommandOptions& opt) {
   const std::optional<io::LabelsFile> labels = read_or_report(io::read_labels(opt.labels));
@@ -203,37 +268,11 @@ int run_learn(const LearnCommandOptions& opt) {
   const std::optional<RobotModel> robot = read_or_report(io::read_robot(opt.robot));
   if (!robot) return exit_bad_input;
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
-  AdaptOptions ao;
-  ao.match.rules = labels->group_sets;
-  QualityCoefficients start;
-  start.w.fill(1.0);
-  std::vector<LabelledObject> objects;
-  std::vector<std::string> names;
-  for (const io::ObjectLabels& ol : labels->objects) {
-    const std::optional<ObjectModel> m = read_or_report(io::read_object(ol.object_path));
-    if (!m) return exit_bad_input;
-    const GraspSequence* templ = db->find_template(ol.template_id);
-    if (templ == nullptr) {
-      report(opt.labels + ": " + ol.json_path + ".template: no template " + std::to_string(ol.template_id) +
-             " in the database");
-      return exit_bad_input;
-    }
-    const Adaptation a = adapt_candidates(*robot, *templ, place_on_table(*m), start, ao);
-    LabelledObject lo;
-    bool any_optimal = false;
-    for (const AdaptationCandidate& c : a.candidates) {
-      lo.penalties.push_back(c.penalties);
-      lo.labels.push_back(ol.label(c.match));
-      any_optimal = any_optimal || lo.labels.back() == CandidateLabel::optimal;
-    }
-    if (!any_optimal) {
-      report(opt.labels + ": " + ol.json_path + ".optimal: matches none of the " + std::to_string(a.candidates.size()) +
-             " candidates of " + ol.object);
-      return exit_bad_input;
-    }
-    objects.push_back(std::move(lo));
-    names.push_back(m->name);
-  }
+  std::optional<io::LearningSet> set = read_or_report(io::assemble_learning_set(*labels, opt.labels, *db, *robot));
+  if (!set) return exit_bad_input;
+  const std::vector<LabelledObject>& objects = set->objects;
+  const std::vector<std::string>& names = set->names;
+  const QualityCoefficients start = io::all_ones_coefficients();
   AnnealingOptions an;
   an.iterations = opt.iterations;
   an.seed = opt.seed;
@@ -263,6 +302,7 @@ int run_learn(const LearnCommandOptions& opt) {
     if (objects_with_best_at_least(one, r.coefficients, CandidateLabel::acceptable) == 0)
       std::cout << "  unacceptable best: " << names[i] << "\n";
   }
+  if (opt.leave_one_out) print_leave_one_out(objects, names, start, an);
   if (!opt.out.empty()) {
     if (auto w = io::write_coefficients(opt.out, f); !w) {
       report(w.error().message);
@@ -320,6 +360,8 @@ void add_adapt_command(CLI::App& app, std::function<int()>& action) {
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));
   learn->add_option("--seed", lopt->seed, "Annealing seed")->capture_default_str();
+  learn->add_flag("--leave-one-out", lopt->leave_one_out,
+                  "Also judge the learning out of sample: for each object, learn on the others and rank it");
   learn->callback([lopt, &action] { action = [lopt] { return run_learn(*lopt); }; });
 }
 

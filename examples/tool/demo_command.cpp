@@ -90,6 +90,12 @@ Json sequence_json(const GraspSequence& s) {
   if (s.template_id) j["template"] = *s.template_id;
   j["object"] = s.object.name;
   j["robot"] = s.robot;
+  if (s.provenance)
+    j["provenance"] = {{"tool", s.provenance->tool},
+                       {"source", s.provenance->source},
+                       {"object", s.provenance->object},
+                       {"robot", s.provenance->robot},
+                       {"settings", s.provenance->settings}};
   j["keyframe_count"] = s.keyframes.size();
   j["keyframes_besides_start"] = s.keyframes.empty() ? 0 : s.keyframes.size() - 1;
   Json list = Json::array();
@@ -104,6 +110,10 @@ void print_sequence(const GraspSequence& s) {
   std::cout << "  object " << s.object.name << ", robot " << s.robot << "\n"
             << "  " << s.keyframes.size() << " keyframes (" << (s.keyframes.empty() ? 0 : s.keyframes.size() - 1)
             << " besides the start)\n";
+  if (s.provenance)
+    std::cout << "  written by     " << s.provenance->tool << " from " << s.provenance->source << ", object "
+              << s.provenance->object << ", robot " << s.provenance->robot << "\n"
+              << "  settings       " << s.provenance->settings << "\n";
   for (std::size_t i = 0; i < s.keyframes.size(); ++i) {
     const Keyframe& k = s.keyframes[i];
     std::cout << "  " << i << "  " << name_of(k.kind) << "  t " << num(k.time) << " s  touching "
@@ -121,6 +131,86 @@ void print_sequence(const GraspSequence& s) {
   }
 }
 
+/// The numeric options' ranges; false after reporting the first one out of range.
+bool record_args_ok(const RecordArgs& a) {
+  if (!(a.mesh_edge >= 0.0005 && a.mesh_edge <= 0.02)) {
+    report("--mesh-edge: must be from 0.0005 to 0.02 m, got " + num(a.mesh_edge));
+    return false;
+  }
+  for (auto [name, v] :
+       {std::pair{"--merge-window", a.reduction.merge_window}, std::pair{"--bump-window", a.reduction.bump_window},
+        std::pair{"--loss-window", a.reduction.loss_window}})
+    if (!(v >= 0 && v <= 60)) {
+      report(std::string(name) + ": must be from 0 to 60 s, got " + num(v));
+      return false;
+    }
+  return true;
+}
+
+/// What the recorded sequence file says of where it came from (inputs by file name).
+SequenceProvenance record_provenance(const RecordArgs& a, const std::string& robot_file, const RecordOptions& ro) {
+  namespace fs = std::filesystem;
+  SequenceProvenance p;
+  p.tool = "wbgrasp " WBGRASP_VERSION " demo record";
+  p.source = fs::path(a.stream).filename().string();
+  p.object = fs::path(a.object).filename().string();
+  p.robot = fs::path(robot_file).filename().string();
+  p.settings = "contact " + a.contact + (a.contact == "mesh" ? ", mesh edge " + num(a.mesh_edge) + " m" : "") +
+               ", sample period " + num(ro.sample_period) + " s, merge window " + num(ro.reduction.merge_window) +
+               " s, bump window " + num(ro.reduction.bump_window) + " s, loss window " +
+               num(ro.reduction.loss_window) + " s";
+  return p;
+}
+
+void print_record_json(const RecordArgs& a, const Recording& rec, const simbody::RobotWorld& world, double wall) {
+  const RecordReport& r = rec.report;
+  const double simulated = world.time();
+  Json j = sequence_json(rec.sequence);
+  j["stream"] = a.stream;
+  j["out"] = a.out;
+  j["held"] = r.held;
+  if (!r.held) j["reason"] = r.why_not_held;
+  j["end_lift_m"] = r.end_lift;
+  j["end_speed_m_s"] = r.end_speed;
+  j["candidates"] = r.candidates.size();
+  j["bumps_dropped"] = r.bumps.size();
+  j["momentary_losses_dropped"] = r.momentary_losses.size();
+  Json cands = Json::array();
+  for (const PartChange& e : r.candidates) cands.push_back(event_text(e));
+  j["candidate_events"] = cands;
+  j["worst_palm_ik_error_m"] = r.worst_palm_error;
+  j["worst_elbow_ik_error_m"] = r.worst_elbow_error;
+  j["simulated_seconds"] = simulated;
+  j["wall_seconds"] = wall;
+  j["real_time_factor"] = wall > 0 ? simulated / wall : 0;
+  const simbody::SimulationStatistics st = world.simulation().statistics();
+  j["integrator"] = {{"steps", st.steps},
+                     {"realizations", st.realizations},
+                     {"error_test_failures", st.error_test_failures},
+                     {"convergence_failures", st.convergence_failures},
+                     {"jacobians", st.jacobians},
+                     {"restarts", st.restarts}};
+  std::cout << j.dump(2) << "\n";
+}
+
+void print_record_text(const RecordArgs& a, const Recording& rec, const simbody::RobotWorld& world, double wall) {
+  const RecordReport& r = rec.report;
+  const double simulated = world.time();
+  const simbody::SimulationStatistics st = world.simulation().statistics();
+  print_sequence(rec.sequence);
+  std::cout << "  candidates     " << r.candidates.size() << " events, " << r.bumps.size() << " bumps and "
+            << r.momentary_losses.size() << " momentary losses dropped\n"
+            << "  end            " << (r.held ? "held off the table" : "NOT held: " + r.why_not_held) << ", lifted "
+            << num(r.end_lift) << " m\n"
+            << "  IK             worst palm error " << num(r.worst_palm_error) << " m, elbow "
+            << num(r.worst_elbow_error) << " m\n"
+            << "  real time      x" << num(wall > 0 ? simulated / wall : 0) << " (" << num(simulated) << " s in "
+            << num(wall) << " s)\n"
+            << "  integrator     " << st.steps << " steps, " << st.realizations << " evaluations, " << st.restarts
+            << " restarts\n"
+            << "  written        " << a.out << "\n";
+}
+
 int run_record(const RecordArgs& a) {
   const std::optional<DemonstrationStream> stream = read_or_report(io::read_stream(a.stream));
   if (!stream) return exit_bad_input;
@@ -129,17 +219,7 @@ int run_record(const RecordArgs& a) {
   const std::string robot_file = a.robot.empty() ? default_robot_path() : a.robot;
   const std::optional<RobotModel> robot = read_or_report(io::read_robot(robot_file));
   if (!robot) return exit_bad_input;
-  if (!(a.mesh_edge >= 0.0005 && a.mesh_edge <= 0.02)) {
-    report("--mesh-edge: must be from 0.0005 to 0.02 m, got " + num(a.mesh_edge));
-    return exit_bad_input;
-  }
-  for (auto [name, v] :
-       {std::pair{"--merge-window", a.reduction.merge_window}, std::pair{"--bump-window", a.reduction.bump_window},
-        std::pair{"--loss-window", a.reduction.loss_window}})
-    if (!(v >= 0 && v <= 60)) {
-      report(std::string(name) + ": must be from 0 to 60 s, got " + num(v));
-      return exit_bad_input;
-    }
+  if (!record_args_ok(a)) return exit_bad_input;
   const PlacedObject placed = place_on_table(std::move(*model));
   if (!placeable_or_report(robot.value(), robot->neutral_configuration(), placed, a.object)) return exit_bad_input;
   // the output's directory must exist before minutes of simulation are spent
@@ -154,54 +234,16 @@ int run_record(const RecordArgs& a) {
   ro.reduction = a.reduction;
   Recording rec = record_demonstration(robot.value(), world, placed, stream.value(), ro);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  rec.sequence.provenance = record_provenance(a, robot_file, ro);
   if (io::Result<void> w = io::write_sequence(a.out, rec.sequence); !w) {
     report(w.error().message);
     return exit_failed;
   }
+  if (a.json)
+    print_record_json(a, rec, world, wall);
+  else
+    print_record_text(a, rec, world, wall);
   const RecordReport& r = rec.report;
-  const double simulated = world.time();
-  if (a.json) {
-    Json j = sequence_json(rec.sequence);
-    j["stream"] = a.stream;
-    j["out"] = a.out;
-    j["held"] = r.held;
-    if (!r.held) j["reason"] = r.why_not_held;
-    j["end_lift_m"] = r.end_lift;
-    j["end_speed_m_s"] = r.end_speed;
-    j["candidates"] = r.candidates.size();
-    j["bumps_dropped"] = r.bumps.size();
-    j["momentary_losses_dropped"] = r.momentary_losses.size();
-    Json cands = Json::array();
-    for (const PartChange& e : r.candidates) cands.push_back(event_text(e));
-    j["candidate_events"] = cands;
-    j["worst_palm_ik_error_m"] = r.worst_palm_error;
-    j["worst_elbow_ik_error_m"] = r.worst_elbow_error;
-    j["simulated_seconds"] = simulated;
-    j["wall_seconds"] = wall;
-    j["real_time_factor"] = wall > 0 ? simulated / wall : 0;
-    const simbody::SimulationStatistics st = world.simulation().statistics();
-    j["integrator"] = {{"steps", st.steps},
-                       {"realizations", st.realizations},
-                       {"error_test_failures", st.error_test_failures},
-                       {"convergence_failures", st.convergence_failures},
-                       {"jacobians", st.jacobians},
-                       {"restarts", st.restarts}};
-    std::cout << j.dump(2) << "\n";
-  } else {
-    print_sequence(rec.sequence);
-    std::cout << "  candidates     " << r.candidates.size() << " events, " << r.bumps.size() << " bumps and "
-              << r.momentary_losses.size() << " momentary losses dropped\n"
-              << "  end            " << (r.held ? "held off the table" : "NOT held: " + r.why_not_held) << ", lifted "
-              << num(r.end_lift) << " m\n"
-              << "  IK             worst palm error " << num(r.worst_palm_error) << " m, elbow "
-              << num(r.worst_elbow_error) << " m\n"
-              << "  real time      x" << num(wall > 0 ? simulated / wall : 0) << " (" << num(simulated) << " s in "
-              << num(wall) << " s)\n"
-              << "  integrator     " << world.simulation().statistics().steps << " steps, "
-              << world.simulation().statistics().realizations << " evaluations, "
-              << world.simulation().statistics().restarts << " restarts\n"
-              << "  written        " << a.out << "\n";
-  }
   if (!r.held) report(a.stream + ": the object is not held off the table at the end: " + r.why_not_held);
   const int out = finish_output();
   return out != exit_ok ? out : (r.held ? exit_ok : exit_failed);

@@ -38,6 +38,7 @@
 #include "common.hpp"
 #include "contact_option.hpp"
 #include "wbgrasp/demonstration/record_demonstration.hpp"
+#include "wbgrasp/demonstration/teleoperation.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/io/object_json.hpp"
@@ -54,10 +55,7 @@ namespace {
 
 namespace key = simbody::viewer_key;
 
-constexpr int ticks_per_second = 100;   ///< loops per second of simulated time (the recorder's sample period, 0.01 s)
-constexpr double position_step = 0.01;  ///< m per key press
-constexpr double angle_step = 10 * M_PI / 180;  ///< rad per key press
-constexpr double max_target_reach = 2.0;        ///< m from the world origin: farther moves are refused
+constexpr int ticks_per_second = 100;  ///< loops per second of simulated time (the recorder's sample period, 0.01 s)
 
 /// The key map, for --help and the README.
 constexpr const char* key_help =
@@ -82,15 +80,6 @@ struct TeleopArgs {
   std::string contact = "analytic";
 };
 
-/// What one arm's trackers and switch say now.
-struct ArmState {
-  Vec3<double> palm = Vec3<double>::Zero();
-  Mat3<double> orientation = Mat3<double>::Identity();
-  Vec3<double> elbow = Vec3<double>::Zero();
-  HandCommand hand{Preshape::flat, false, GraspForce::high};
-  double palm_error = 0;  ///< m, of the last inverse-kinematics solve
-};
-
 struct CameraView {
   const char* name;
   Vec3<double> position, target;
@@ -102,58 +91,12 @@ const std::array<CameraView, 4> camera_views{{
     {"above", {0.0, -0.05, 1.6}, {0, 0.3, 0}},
 }};
 
-/// A target position rounded to the micrometre, so that the file says 0.23, not 0.22999999999999998
-/// (what the robot does is the same; the file holds exactly the targets the session used).
-Vec3<double> snap_position(const Vec3<double>& p) {
-  return p.unaryExpr([](double v) { return std::round(v * 1e6) / 1e6 + 0.0; });  // + 0.0: no -0
-}
-
-/// An orientation target whose roll, pitch and yaw (as the file writes them) are rounded to 1e-6
-/// degrees: 10 degree turns stay 10, 20, 30 instead of gathering rounding noise.
-Mat3<double> snap_orientation(const Mat3<double>& R) {
-  const Vec3<double> deg = rpy_from_rotation(R).unaryExpr([](double r) { return rad_to_deg(r); });
-  const Vec3<double> rpy = deg.unaryExpr([](double d) { return deg_to_rad(std::round(d * 1e6) / 1e6 + 0.0); });
-  return rotation_from_rpy(rpy);
-}
-
-Preshape next(Preshape p) {
-  switch (p) {
-    case Preshape::flat:
-      return Preshape::l_shape;
-    case Preshape::l_shape:
-      return Preshape::c_shape;
-    case Preshape::c_shape:
-      break;
-  }
-  return Preshape::flat;
-}
-
-/// The teleoperation: the arms' targets, the stream being written, the key handling.
+/// The keyboard in front of the teleoperation controller (demonstration/teleoperation.hpp): each
+/// key becomes a target move or a switch press of the selected arm, and the camera keys turn
+/// the view.
 class Session {
  public:
-  Session(const RobotModel& robot, const Eigen::VectorXd& q0) : robot_(robot), data_(robot) {
-    forward_kinematics(robot_, data_, q0);
-    for (Side s : both_sides) {
-      ArmState& a = arms_[index_of(s)];
-      a.palm = snap_position(palm_point(robot_, data_, s));
-      a.orientation = snap_orientation(link_pose(data_, robot_.hand(s).palm).R);
-      a.elbow = snap_position(elbow_point(robot_, data_, s));
-    }
-    StreamSample first;
-    first.time = 0;
-    for (Side s : both_sides) {
-      StreamArm& f = first.arm[index_of(s)];
-      const ArmState& a = arms_[index_of(s)];
-      f.palm = a.palm;
-      f.palm_orientation = a.orientation;
-      f.elbow = a.elbow;
-      f.preshape = a.hand.preshape;
-      f.grasp = a.hand.grasp;
-      f.force = a.hand.force;
-      last_arm_sample_[index_of(s)] = 0;
-    }
-    stream_.samples.push_back(first);
-  }
+  Session(const RobotModel& robot, const Eigen::VectorXd& q0) : teleop_(robot, q0) {}
 
   enum class Effect { none, quit, camera };
 
@@ -161,175 +104,72 @@ class Session {
   Effect handle(const simbody::ViewerKey& k, double t) {
     int c = k.code;
     if (c < key::special && c >= 'A' && c <= 'Z') c = std::tolower(c);
-    const Vec3<double> ex = Vec3<double>::UnitX(), ey = Vec3<double>::UnitY(), ez = Vec3<double>::UnitZ();
-    switch (c) {
-      case 'q':
-      case key::escape:
-        return Effect::quit;
-      case key::tab:
-        selected_ = other(selected_);
-        return Effect::none;
-      case '1':
-        selected_ = Side::left;
-        return Effect::none;
-      case '2':
-        selected_ = Side::right;
-        return Effect::none;
-      case key::left:
-        return move_palm(-ex, t);
-      case key::right:
-        return move_palm(ex, t);
-      case key::up:
-        return move_palm(ey, t);
-      case key::down:
-        return move_palm(-ey, t);
-      case key::page_up:
-      case 'w':
-        return move_palm(ez, t);
-      case key::page_down:
-      case 's':
-        return move_palm(-ez, t);
-      case 'j':
-        return move_elbow(-ex, t);
-      case 'l':
-        return move_elbow(ex, t);
-      case 'i':
-        return move_elbow(ey, t);
-      case 'k':
-        return move_elbow(-ey, t);
-      case 'u':
-        return move_elbow(ez, t);
-      case 'o':
-        return move_elbow(-ez, t);
-      case 'r':
-        return turn(ex, angle_step, t);
-      case 'f':
-        return turn(ex, -angle_step, t);
-      case 't':
-        return turn(ey, angle_step, t);
-      case 'g':
-        return turn(ey, -angle_step, t);
-      case 'y':
-        return turn(ez, angle_step, t);
-      case 'h':
-        return turn(ez, -angle_step, t);
-      case 'p': {
-        ArmState& a = arm();
-        a.hand.preshape = next(a.hand.preshape);
-        StreamArm f;
-        f.preshape = a.hand.preshape;
-        append(t, f);
-        return Effect::none;
-      }
-      case key::space: {
-        ArmState& a = arm();
-        a.hand.grasp = !a.hand.grasp;
-        StreamArm f;
-        f.grasp = a.hand.grasp;
-        append(t, f);
-        return Effect::none;
-      }
-      case 'x': {
-        ArmState& a = arm();
-        a.hand.force = a.hand.force == GraspForce::high ? GraspForce::low : GraspForce::high;
-        StreamArm f;
-        f.force = a.hand.force;
-        append(t, f);
-        return Effect::none;
-      }
-      case 'v':
-        view_ = (view_ + 1) % camera_views.size();
-        return Effect::camera;
-      default:
-        return Effect::none;
+    if (c == 'q' || c == key::escape) return Effect::quit;
+    if (c == 'v') {
+      view_ = (view_ + 1) % camera_views.size();
+      return Effect::camera;
     }
-  }
-
-  /// One tick's arm angles: each arm's targets by inverse kinematics from q_cmd (the previous
-  /// command), the step limited to RecordOptions::max_joint_step per joint, as
-  /// record_demonstration does.
-  void solve(Eigen::VectorXd& q_cmd) {
-    const RecordOptions o;
-    for (Side s : both_sides) {
-      ArmState& a = arms_[index_of(s)];
-      ArmTargets targets;
-      targets.palm = a.palm;
-      targets.palm_orientation = a.orientation;
-      targets.elbow = a.elbow;
-      const ArmIkResult r = solve_arm_ik(robot_, data_, q_cmd, tracking_ik_request(s, targets, o));
-      robot_.set_arm(s, limit_joint_step(robot_.arm_angles(s, q_cmd), r.angles, o.max_joint_step), q_cmd);
-      a.palm_error = r.palm_error;
-    }
-  }
-
-  [[nodiscard]] const ArmState& arm(Side s) const { return arms_[index_of(s)]; }
-  [[nodiscard]] Side selected() const { return selected_; }
-  [[nodiscard]] const CameraView& view() const { return camera_views[view_]; }
-  [[nodiscard]] DemonstrationStream& stream() { return stream_; }
-  [[nodiscard]] std::size_t changes() const { return changes_; }
-
- private:
-  ArmState& arm() { return arms_[index_of(selected_)]; }
-
-  void append(double t, const StreamArm& f) {
-    StreamSample s;
-    s.time = t;
-    s.arm[index_of(selected_)] = f;
-    stream_.samples.push_back(s);
-    ++changes_;
-  }
-
-  static StreamArm arm_targets(const ArmState& a) {
-    StreamArm f;
-    f.palm = a.palm;
-    f.palm_orientation = a.orientation;
-    f.elbow = a.elbow;
-    return f;
-  }
-
-  /// The selected arm's targets change at t: a sample holding the old ones at t (unless the last
-  /// was at t), then the new ones.
-  Effect change_arm(double t, const ArmState& before) {
-    double& last = last_arm_sample_[index_of(selected_)];
-    if (last < t) {
-      StreamSample hold;
-      hold.time = t;
-      hold.arm[index_of(selected_)] = arm_targets(before);
-      stream_.samples.push_back(hold);
-    }
-    last = t;
-    append(t, arm_targets(arm()));
+    if (c == key::tab) teleop_.select(other(teleop_.selected()));
+    if (c == '1') teleop_.select(Side::left);
+    if (c == '2') teleop_.select(Side::right);
+    if (c == 'p') teleop_.cycle_preshape(t);
+    if (c == key::space) teleop_.toggle_grasp(t);
+    if (c == 'x') teleop_.toggle_force(t);
+    move(c, t);
     return Effect::none;
   }
 
-  Effect move_palm(const Vec3<double>& d, double t) {
-    const ArmState before = arm();
-    const Vec3<double> p = snap_position(before.palm + position_step * d);
-    if (p.norm() > max_target_reach) return Effect::none;
-    arm().palm = p;
-    return change_arm(t, before);
-  }
-  Effect move_elbow(const Vec3<double>& d, double t) {
-    const ArmState before = arm();
-    const Vec3<double> p = snap_position(before.elbow + position_step * d);
-    if (p.norm() > max_target_reach) return Effect::none;
-    arm().elbow = p;
-    return change_arm(t, before);
-  }
-  Effect turn(const Vec3<double>& axis, double angle, double t) {
-    const ArmState before = arm();
-    arm().orientation = snap_orientation(Eigen::AngleAxisd(angle, axis).toRotationMatrix() * before.orientation);
-    return change_arm(t, before);
+  /// One tick's arm angles (Teleoperation::track).
+  void solve(Eigen::VectorXd& q_cmd) { teleop_.track(q_cmd); }
+
+  [[nodiscard]] const TeleopArm& arm(Side s) const { return teleop_.arm(s); }
+  [[nodiscard]] Side selected() const { return teleop_.selected(); }
+  [[nodiscard]] const CameraView& view() const { return camera_views[view_]; }
+  [[nodiscard]] DemonstrationStream& stream() { return teleop_.stream(); }
+  [[nodiscard]] std::size_t changes() const { return teleop_.changes(); }
+
+ private:
+  /// The target keys: palm (arrows, PageUp/PageDown, w/s), elbow (j/l, i/k, u/o), orientation (r/f, t/g, y/h).
+  void move(int c, double t) {
+    const Vec3<double> ex = Vec3<double>::UnitX(), ey = Vec3<double>::UnitY(), ez = Vec3<double>::UnitZ();
+    const double turn = teleop_.options().angle_step;
+    struct Move {
+      int key;
+      int what;  // 0 palm, 1 elbow, 2 turn
+      Vec3<double> d;
+      double sign;
+    };
+    const std::array<Move, 20> moves{{{key::left, 0, -ex, 1},
+                                      {key::right, 0, ex, 1},
+                                      {key::up, 0, ey, 1},
+                                      {key::down, 0, -ey, 1},
+                                      {key::page_up, 0, ez, 1},
+                                      {'w', 0, ez, 1},
+                                      {key::page_down, 0, -ez, 1},
+                                      {'s', 0, -ez, 1},
+                                      {'j', 1, -ex, 1},
+                                      {'l', 1, ex, 1},
+                                      {'i', 1, ey, 1},
+                                      {'k', 1, -ey, 1},
+                                      {'u', 1, ez, 1},
+                                      {'o', 1, -ez, 1},
+                                      {'r', 2, ex, 1},
+                                      {'f', 2, ex, -1},
+                                      {'t', 2, ey, 1},
+                                      {'g', 2, ey, -1},
+                                      {'y', 2, ez, 1},
+                                      {'h', 2, ez, -1}}};
+    for (const Move& m : moves) {
+      if (m.key != c) continue;
+      if (m.what == 0) teleop_.move_palm(m.d, t);
+      if (m.what == 1) teleop_.move_elbow(m.d, t);
+      if (m.what == 2) teleop_.turn(m.d, m.sign * turn, t);
+      return;
+    }
   }
 
-  const RobotModel& robot_;
-  RobotData data_;
-  std::array<ArmState, 2> arms_{};
-  std::array<double, 2> last_arm_sample_{};
-  Side selected_ = Side::right;
+  Teleoperation<RobotModel> teleop_;
   std::size_t view_ = 0;
-  std::size_t changes_ = 0;
-  DemonstrationStream stream_;
 };
 
 std::string hand_text(const HandCommand& h) {
@@ -345,7 +185,7 @@ std::string point_cm(const Vec3<double>& p) { return "(" + cm(p.x()) + ", " + cm
 
 std::vector<std::string> status_lines(const Session& s, double max_seconds) {
   const Side sel = s.selected();
-  const ArmState& a = s.arm(sel);
+  const TeleopArm& a = s.arm(sel);
   std::vector<std::string> lines;
   lines.push_back(std::string(name_of(sel)) + " arm   palm " + point_cm(a.palm) + "   elbow " + point_cm(a.elbow) +
                   " cm");
@@ -360,7 +200,7 @@ std::vector<std::string> status_lines(const Session& s, double max_seconds) {
 std::vector<simbody::ViewerMarker> markers(const Session& s) {
   std::vector<simbody::ViewerMarker> out;
   for (Side side : both_sides) {
-    const ArmState& a = s.arm(side);
+    const TeleopArm& a = s.arm(side);
     const bool sel = side == s.selected();
     simbody::ViewerMarker palm;
     palm.p_W = a.palm;
@@ -386,22 +226,116 @@ std::vector<simbody::ViewerMarker> markers(const Session& s) {
   return out;
 }
 
+/// The numeric options' ranges; false after reporting the first one out of range.
+bool teleop_args_ok(const TeleopArgs& a) {
+  if (!(a.max_seconds > 0 && a.max_seconds <= io::max_stream_seconds)) {
+    report("--max-seconds: must be more than 0 and at most " + num(io::max_stream_seconds) + " s, got " +
+           num(a.max_seconds));
+    return false;
+  }
+  if (a.template_id != 0 && (a.template_id < io::min_template_id || a.template_id > io::max_template_id)) {
+    report("--template: must be from " + std::to_string(io::min_template_id) + " to " +
+           std::to_string(io::max_template_id) + ", got " + std::to_string(a.template_id));
+    return false;
+  }
+  return true;
+}
+
+/// How a session ended.
+enum class End { quit, time_limit, window, error };
+struct SessionEnd {
+  End end = End::quit;
+  std::string error;  ///< the simulation's failure (End::error)
+  std::string why;    ///< the window's failure (End::window)
+  double t = 0;       ///< simulated time at the end
+};
+
+/// The loop: keys to the session, hand commands and arm servos to the world, one tick of 0.01 s
+/// simulated at a time, never faster than real time, until the person quits, the time limit, the
+/// window ends, or the simulation fails (what the person did is kept in every case).
+SessionEnd run_session(Session& session, simbody::RobotWorld& world, simbody::Viewer& viewer, Eigen::VectorXd q_cmd,
+                       double max_seconds) {
+  SessionEnd out;
+  std::array<HandCommand, 2> commanded{session.arm(Side::left).hand, session.arm(Side::right).hand};
+  const auto wall0 = std::chrono::steady_clock::now();
+  long ticks = 0;
+  try {
+    for (;;) {
+      while (const std::optional<simbody::ViewerKey> k = viewer.poll_key()) {
+        const Session::Effect e = session.handle(*k, world.time());
+        if (e == Session::Effect::quit) {
+          out.t = world.time();
+          return out;
+        }
+        if (e == Session::Effect::camera) viewer.set_camera(session.view().position, session.view().target);
+      }
+      for (Side s : both_sides)
+        if (!(session.arm(s).hand == commanded[index_of(s)])) {
+          commanded[index_of(s)] = session.arm(s).hand;
+          world.command_hand(s, commanded[index_of(s)]);
+        }
+      session.solve(q_cmd);
+      const double t1 = std::min(max_seconds, static_cast<double>(++ticks) / ticks_per_second);  // no summed rounding
+      world.move_joints_to(q_cmd, t1 - world.time());
+      world.step_to(t1);
+      if (world.time() >= max_seconds - 1e-9) {
+        out.end = End::time_limit;
+        break;
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (world.time() > wall) std::this_thread::sleep_for(std::chrono::duration<double>(world.time() - wall));
+      viewer.set_text(status_lines(session, max_seconds));
+      viewer.set_markers(markers(session));
+      if (!viewer.draw()) {
+        out.end = End::window;
+        out.why = viewer.failure();
+        break;
+      }
+    }
+  } catch (const std::exception& e) {  // the simulation failed: keep what the person did
+    out.end = End::error;
+    out.error = e.what();
+  }
+  out.t = world.time();
+  return out;
+}
+
+/// Writes the stream and says how the session ended; the exit code.
+int finish_teleop(const TeleopArgs& a, Session& session, const SessionEnd& e) {
+  DemonstrationStream& stream = session.stream();
+  stream.end_time = std::max(e.t, stream.samples.back().time);
+  if (io::Result<void> w = io::write_stream(a.out, stream); !w) {
+    report(w.error().message);
+    return exit_failed;
+  }
+  const char* how = e.end == End::quit         ? "ended by the person"
+                    : e.end == End::time_limit ? "the time limit"
+                    : e.end == End::window     ? "the window ended"
+                                               : "the simulation failed";
+  std::cout << "  written        " << a.out << ": " << stream.samples.size() << " samples (" << session.changes()
+            << " changes) over " << num(stream.end_time) << " s simulated (" << how << ")\n";
+  if (e.end == End::window) {
+    report("the teleoperation window ended at t = " + num(e.t) + " s (" + e.why + "); the demonstration so far is in " +
+           a.out);
+    const int out = finish_output();
+    return out != exit_ok ? out : exit_failed;
+  }
+  if (e.end == End::error) {
+    report("internal error: the simulation failed at t = " + num(e.t) + " s: " + e.error +
+           "; the demonstration so far is in " + a.out);
+    finish_output();
+    return exit_internal;
+  }
+  return finish_output();
+}
+
 int run_teleop(const TeleopArgs& a) {
   std::optional<ObjectModel> model = read_or_report(io::read_object(a.object));
   if (!model) return exit_bad_input;
   const std::string robot_file = a.robot.empty() ? default_robot_path() : a.robot;
   const std::optional<RobotModel> robot = read_or_report(io::read_robot(robot_file));
   if (!robot) return exit_bad_input;
-  if (!(a.max_seconds > 0 && a.max_seconds <= io::max_stream_seconds)) {
-    report("--max-seconds: must be more than 0 and at most " + num(io::max_stream_seconds) + " s, got " +
-           num(a.max_seconds));
-    return exit_bad_input;
-  }
-  if (a.template_id != 0 && (a.template_id < io::min_template_id || a.template_id > io::max_template_id)) {
-    report("--template: must be from " + std::to_string(io::min_template_id) + " to " +
-           std::to_string(io::max_template_id) + ", got " + std::to_string(a.template_id));
-    return exit_bad_input;
-  }
+  if (!teleop_args_ok(a)) return exit_bad_input;
   const std::string object_name = model->name;
   const PlacedObject placed = place_on_table(std::move(*model));
   const Eigen::VectorXd q0 = robot->neutral_configuration();
@@ -439,79 +373,9 @@ int run_teleop(const TeleopArgs& a) {
   std::cout << "wbgrasp demo teleop: the window \"wbgrasp teleop\" is open; the stream goes to " << a.out << "\n"
             << key_help << "\n";
   std::cout.flush();
-
-  enum class End { quit, time_limit, window, error } end = End::quit;
-  std::string error;
-  std::array<HandCommand, 2> commanded{session.arm(Side::left).hand, session.arm(Side::right).hand};
-  const auto wall0 = std::chrono::steady_clock::now();
-  long ticks = 0;
-  try {
-    for (;;) {
-      bool quit = false;
-      while (const std::optional<simbody::ViewerKey> k = viewer->poll_key()) {
-        const Session::Effect e = session.handle(*k, world.time());
-        if (e == Session::Effect::quit) {
-          quit = true;
-          break;
-        }
-        if (e == Session::Effect::camera) viewer->set_camera(session.view().position, session.view().target);
-      }
-      if (quit) break;
-      for (Side s : both_sides)
-        if (!(session.arm(s).hand == commanded[index_of(s)])) {
-          commanded[index_of(s)] = session.arm(s).hand;
-          world.command_hand(s, commanded[index_of(s)]);
-        }
-      session.solve(q_cmd);
-      const double t1 = std::min(a.max_seconds, static_cast<double>(++ticks) / ticks_per_second);  // no summed rounding
-      world.move_joints_to(q_cmd, t1 - world.time());
-      world.step_to(t1);
-      if (world.time() >= a.max_seconds - 1e-9) {
-        end = End::time_limit;
-        break;
-      }
-      // never faster than real time
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      if (world.time() > wall) std::this_thread::sleep_for(std::chrono::duration<double>(world.time() - wall));
-      viewer->set_text(status_lines(session, a.max_seconds));
-      viewer->set_markers(markers(session));
-      if (!viewer->draw()) {
-        end = End::window;
-        break;
-      }
-    }
-  } catch (const std::exception& e) {  // the simulation failed: keep what the person did
-    end = End::error;
-    error = e.what();
-  }
-  const double t_end = world.time();
-  const std::string why = viewer->failure();
+  const SessionEnd e = run_session(session, world, *viewer, q_cmd, a.max_seconds);
   viewer.reset();  // closes the window
-
-  stream.end_time = std::max(t_end, stream.samples.back().time);
-  if (io::Result<void> w = io::write_stream(a.out, stream); !w) {
-    report(w.error().message);
-    return exit_failed;
-  }
-  const char* how = end == End::quit         ? "ended by the person"
-                    : end == End::time_limit ? "the time limit"
-                    : end == End::window     ? "the window ended"
-                                             : "the simulation failed";
-  std::cout << "  written        " << a.out << ": " << stream.samples.size() << " samples (" << session.changes()
-            << " changes) over " << num(stream.end_time) << " s simulated (" << how << ")\n";
-  if (end == End::window) {
-    report("the teleoperation window ended at t = " + num(t_end) + " s (" + why + "); the demonstration so far is in " +
-           a.out);
-    const int out = finish_output();
-    return out != exit_ok ? out : exit_failed;
-  }
-  if (end == End::error) {
-    report("internal error: the simulation failed at t = " + num(t_end) + " s: " + error +
-           "; the demonstration so far is in " + a.out);
-    finish_output();
-    return exit_internal;
-  }
-  return finish_output();
+  return finish_teleop(a, session, e);
 }
 
 }  // namespace

@@ -16,18 +16,17 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
-#include <set>
 #include <string>
 
 #include "commands.hpp"
 #include "common.hpp"
 #include "contact_option.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
-#include "wbgrasp/geometry/table.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/robot/placement_check.hpp"
 #include "wbgrasp/simbody/make_world.hpp"
+#include "wbgrasp/simbody/settle.hpp"
 
 namespace wbgrasp::tool {
 namespace {
@@ -43,6 +42,47 @@ struct SettleOptions {
   std::string contact = "analytic";
   bool json = false;
 };
+
+/// The settle report, as JSON or for people.
+void print_settle(const SettleOptions& opt, const std::string& name, const simbody::Simulation& world,
+                  const simbody::SettleReport& r, double build_s) {
+  const RigidTransform<double>& X_end = r.end;
+  const Vec3<double> rpy_deg = rpy_from_rotation(X_end.R) * (180.0 / std::numbers::pi);
+
+  if (opt.json) {
+    Json j;
+    j["file"] = opt.object;
+    j["name"] = name;
+    j["seconds"] = opt.seconds;
+    j["settled"] = r.settled;
+    if (!r.settled) j["reason"] = r.reason;
+    j["final_pose"] = {{"position_m", json_vec(X_end.p)}, {"rpy_deg", json_vec(rpy_deg)}};
+    j["displacement_m"] = r.displacement;
+    j["rotation_deg"] = r.rotation * 180.0 / std::numbers::pi;
+    j["moved_last_second_m"] = r.moved_in_window;
+    j["max_speed_last_second_m_s"] = r.max_speed;
+    j["max_angular_speed_last_second_rad_s"] = r.max_angular;
+    j["touches_other_than_table"] = !r.touching.empty();
+    j["touching"] = r.touching;
+    j["real_time_factor"] = r.real_time_factor();
+    j["build_seconds"] = build_s;
+    j["mesh_faces"] = world.object_mesh_faces();
+    j["contact"] = opt.contact;
+    j["table_contact"] = opt.table_contact;
+    j["support_spheres"] = world.object_support_spheres();
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << name << "  (" << opt.object << ")  " << (r.settled ? "settled" : "NOT settled: " + r.reason) << "\n"
+              << "  final pose     position " << vec(X_end.p) << " m  rpy " << vec(rpy_deg) << " deg\n"
+              << "  displacement   " << num(r.displacement) << " m, turned " << num(r.rotation * 180 / std::numbers::pi)
+              << " deg in " << num(opt.seconds) << " s\n"
+              << "  last second    moved " << num(r.moved_in_window) << " m, top speed " << num(r.max_speed) << " m/s\n"
+              << "  touching       table" << (r.touching.empty() ? " only" : "") << "\n";
+    for (const std::string& o : r.touching) std::cout << "                 " << o << "\n";
+    std::cout << "  real time      x" << num(r.real_time_factor()) << " (" << world.object_mesh_faces()
+              << " mesh faces, built in " << num(build_s) << " s)\n";
+  }
+}
 
 int run_settle(const SettleOptions& opt) {
   if (!(opt.seconds > 0) || opt.seconds > 600) {
@@ -64,87 +104,11 @@ int run_settle(const SettleOptions& opt) {
   options.table_support_points = opt.table_contact == "support";
   simbody::Simulation world = simbody::make_simulation(robot.value(), placed, options);
   const auto wall_built = std::chrono::steady_clock::now();
-  const RigidTransform<double> X_start = world.object_pose();
-  const double dt = 0.01;  // sampling of the object's motion, s
-  const double last_second_from = std::max(0.0, opt.seconds - 1.0);
-  double max_speed_last = 0, max_angular_last = 0;
-  Vec3<double> p_last_from = X_start.p;
-  for (int k = 1; k * dt <= opt.seconds + 1e-9; ++k) {
-    world.step_to(k * dt);
-    if (world.time() <= last_second_from + 1e-9) p_last_from = world.object_pose().p;
-    if (world.time() > last_second_from + 1e-9) {
-      max_speed_last = std::max(max_speed_last, world.object_velocity().norm());
-      max_angular_last = std::max(max_angular_last, world.object_angular_velocity().norm());
-    }
-  }
-  const auto wall_end = std::chrono::steady_clock::now();
-  const RigidTransform<double> X_end = world.object_pose();
-  const double moved_last = (X_end.p - p_last_from).norm();
-  const double displacement = (X_end.p - X_start.p).norm();
-  const double rotation = Eigen::AngleAxisd(X_end.R * X_start.R.transpose()).angle();
-  std::set<std::string> others;
-  for (const simbody::ContactRecord& c : world.contacts())
-    if (c.kind == simbody::ContactKind::object_link || c.kind == simbody::ContactKind::object_fixture)
-      others.insert(c.body_part >= 0 ? std::string(name_of(static_cast<BodyPart>(c.body_part))) : "a fixture");
-  // the centre of mass must still be over the table top: an object launched off the table is
-  // at rest on nothing the world models, not settled
-  const Table table;
-  const Vec3<double> com = X_end.p;
-  const bool on_table = com.z() > 0 && std::abs(com.x()) <= table.half_width && com.y() >= 0 && com.y() <= table.depth;
-  const bool settled = moved_last < 1e-3 && others.empty() && on_table;
-  // why not, in words: the object keeps moving (it rolls or slides), something holds it up, or it left the table
-  std::string reason;
-  if (!on_table)
-    reason = "left the table top: its centre of mass is at " + vec(com) + " m (the simulation launched it)";
-  if (moved_last >= 1e-3 && on_table)
-    reason = "still moving: " + num(moved_last * 1e3) + " mm in the last second, turning at up to " +
-             num(max_angular_last) + " rad/s (rolling or sliding on the table)";
-  if (!others.empty()) {
-    std::string parts;
-    for (const std::string& o : others) parts += (parts.empty() ? "" : ", ") + o;
-    reason += (reason.empty() ? "" : "; ") + std::string("touches ") + parts + " besides the table";
-  }
-  const double wall = std::chrono::duration<double>(wall_end - wall_built).count();
-  const double rtf = wall > 0 ? opt.seconds / wall : 0;
+  const simbody::SettleReport r = simbody::watch_settle(world, opt.seconds);
   const double build_s = std::chrono::duration<double>(wall_built - wall_start).count();
-  const Vec3<double> rpy_deg = rpy_from_rotation(X_end.R) * (180.0 / std::numbers::pi);
-
-  if (opt.json) {
-    Json j;
-    j["file"] = opt.object;
-    j["name"] = placed.model.name;
-    j["seconds"] = opt.seconds;
-    j["settled"] = settled;
-    if (!settled) j["reason"] = reason;
-    j["final_pose"] = {{"position_m", json_vec(X_end.p)}, {"rpy_deg", json_vec(rpy_deg)}};
-    j["displacement_m"] = displacement;
-    j["rotation_deg"] = rotation * 180.0 / std::numbers::pi;
-    j["moved_last_second_m"] = moved_last;
-    j["max_speed_last_second_m_s"] = max_speed_last;
-    j["max_angular_speed_last_second_rad_s"] = max_angular_last;
-    j["touches_other_than_table"] = !others.empty();
-    j["touching"] = std::vector<std::string>(others.begin(), others.end());
-    j["real_time_factor"] = rtf;
-    j["build_seconds"] = build_s;
-    j["mesh_faces"] = world.object_mesh_faces();
-    j["contact"] = opt.contact;
-    j["table_contact"] = opt.table_contact;
-    j["support_spheres"] = world.object_support_spheres();
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << placed.model.name << "  (" << opt.object << ")  " << (settled ? "settled" : "NOT settled: " + reason)
-              << "\n"
-              << "  final pose     position " << vec(X_end.p) << " m  rpy " << vec(rpy_deg) << " deg\n"
-              << "  displacement   " << num(displacement) << " m, turned " << num(rotation * 180 / std::numbers::pi)
-              << " deg in " << num(opt.seconds) << " s\n"
-              << "  last second    moved " << num(moved_last) << " m, top speed " << num(max_speed_last) << " m/s\n"
-              << "  touching       table" << (others.empty() ? " only" : "") << "\n";
-    for (const std::string& o : others) std::cout << "                 " << o << "\n";
-    std::cout << "  real time      x" << num(rtf) << " (" << world.object_mesh_faces() << " mesh faces, built in "
-              << num(build_s) << " s)\n";
-  }
+  print_settle(opt, placed.model.name, world, r, build_s);
   const int out = finish_output();
-  return out != exit_ok ? out : (settled ? exit_ok : exit_failed);
+  return out != exit_ok ? out : (r.settled ? exit_ok : exit_failed);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // wbgrasp: the demonstration module (thesis ch. 4): demonstration streams, keyframes and grasp
-// sequences, keyframe reduction, and recording a demonstration in a world. File formats:
+// sequences, keyframe reduction, recording a demonstration in a world, and the teleoperation controller. File formats:
 // io/stream_json.hpp and io/sequence_json.hpp.
 #pragma once
 
@@ -7,3 +7,4 @@
 #include "wbgrasp/demonstration/record_demonstration.hpp"
 #include "wbgrasp/demonstration/reduce_keyframes.hpp"
 #include "wbgrasp/demonstration/stream.hpp"
+#include "wbgrasp/demonstration/teleoperation.hpp"

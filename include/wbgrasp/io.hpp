@@ -8,6 +8,7 @@
 #include "wbgrasp/io/database_json.hpp"
 #include "wbgrasp/io/json_input.hpp"
 #include "wbgrasp/io/json_text.hpp"
+#include "wbgrasp/io/learning_set.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/result.hpp"
 #include "wbgrasp/io/robot_json.hpp"

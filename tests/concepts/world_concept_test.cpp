@@ -3,47 +3,14 @@
 
 #include <vector>
 
+#include "archetypes.hpp"
 #include "wbgrasp/concepts/world.hpp"
 
 using namespace wbgrasp;
+using archetype::Contact;
+using archetype::ToyWorld;
 
 namespace {
-
-struct Contact {
-  BodyPart part = BodyPart::table;
-  Vec3<double> p_O = Vec3<double>::Zero(), p_P = Vec3<double>::Zero(), n_W = -Vec3<double>::UnitZ();
-  double depth = 0, force = 0;
-};
-
-// A kinematic toy world: the object falls when the table is gone, nothing else moves but the
-// joints, which jump to their targets. Enough to exercise code written against the concept.
-class ToyWorld {
- public:
-  void reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO) { q_ = q, X_WO_ = X_WO, t_ = 0; }
-  void set_gravity(bool on) { gravity_ = on; }
-  void set_table(bool on) { table_ = on; }
-  void set_joint_targets(const Eigen::VectorXd& q) { target_ = q; }
-  void command_hand(Side, const HandCommand& c) { hand_ = c; }
-  void step_to(double t) {
-    if (gravity_ && !table_) X_WO_.p.z() -= 0.5 * 9.81 * (t * t - t_ * t_);
-    if (target_.size() == q_.size()) q_ = target_;
-    t_ = t;
-  }
-  double time() const { return t_; }
-  Eigen::VectorXd q() const { return q_; }
-  RigidTransform<double> object_pose() const { return X_WO_; }
-  std::vector<Contact> contacts() const {
-    if (!table_) return {};
-    return {Contact{}};
-  }
-
- private:
-  Eigen::VectorXd q_, target_;
-  RigidTransform<double> X_WO_;
-  double t_ = 0;
-  bool gravity_ = true, table_ = true;
-  HandCommand hand_;
-};
 
 struct NoContacts {  // everything but contacts()
   void reset(const Eigen::VectorXd&, const RigidTransform<double>&) {}
@@ -81,7 +48,7 @@ static_assert(!World<WrongContacts>);
 static_assert(!World<int>);
 
 TEST_CASE("World: code written against the concept runs on a toy world") {
-  ToyWorld w;
+  ToyWorld w(0);
   w.reset(Eigen::VectorXd::Zero(3), RigidTransform<double>::translation(Vec3<double>(0, 0.3, 0.05)));
   CHECK(w.contacts().size() == 1);
   CHECK(drop(w, 0.1) == doctest::Approx(0.5 * 9.81 * 0.01));

@@ -206,3 +206,23 @@ TEST_CASE("random_objects: distribution over 1000 objects") {
   CHECK(tipped > 50);
   CHECK(std::abs(yaw_sum / 1000) < 0.1);
 }
+
+TEST_CASE("random_objects: the README's breakdown of object random --count 100 --seed 1") {
+  const RandomObjectSettings s;
+  std::map<LineAxis, int> lines;
+  std::array<int, 4> counts{};
+  int tipped = 0;
+  for (int i = 0; i < 100; ++i) {
+    const RandomObjectDraw d = random_object(s, 1, i);
+    ++lines[d.line];
+    ++counts[d.model.primitives.size()];
+    tipped += d.rest.tipped;
+  }
+  CHECK(counts[1] == 35);
+  CHECK(counts[2] == 37);
+  CHECK(counts[3] == 28);
+  CHECK(lines[LineAxis::x] == 44);
+  CHECK(lines[LineAxis::y] == 35);
+  CHECK(lines[LineAxis::z] == 21);
+  CHECK(tipped == 28);
+}

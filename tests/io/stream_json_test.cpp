@@ -202,3 +202,27 @@ TEST_CASE("read_sequence: each bad input names the file the field and the value"
         std::string::npos);
   CHECK(error("\"name\": \"jar\"", "\"name\": 7").find("seq.json: object.name: must be a string") == 0);
 }
+
+TEST_CASE("read_sequence: the provenance reads back, is optional, and refuses unknown keys and non-strings") {
+  GraspSequence a = small_sequence();
+  a.provenance = SequenceProvenance{"wbgrasp 0.1.0 demo record", "3-palm-top.stream.json", "jar.json",
+                                    "humanoid.json", "contact analytic, merge window 0.05 s"};
+  const std::string text = io::format_sequence(a).value();
+  CHECK(text.find("\"provenance\": {\"tool\": \"wbgrasp 0.1.0 demo record\"") != std::string::npos);
+  const io::Result<GraspSequence> b = io::parse_sequence(text, "seq.json");
+  REQUIRE_MESSAGE(b, (b ? "" : b.error().message));
+  REQUIRE(b.value().provenance);
+  CHECK(*b.value().provenance == *a.provenance);
+  CHECK(io::format_sequence(b.value()).value() == text);
+  // without one, none is written or read
+  CHECK(io::format_sequence(small_sequence()).value().find("provenance") == std::string::npos);
+  CHECK_FALSE(io::parse_sequence(io::format_sequence(small_sequence()).value(), "s.json").value().provenance);
+  auto error = [&](const std::string& from, const std::string& to) {
+    std::string s = text;
+    s.replace(s.find(from), from.size(), to);
+    const io::Result<GraspSequence> r = io::parse_sequence(s, "seq.json");
+    return r ? std::string("(parsed)") : r.error().message;
+  };
+  CHECK(error("\"tool\":", "\"tol\":").find("seq.json: provenance.tol: unknown key for the provenance") == 0);
+  CHECK(error("\"jar.json\"", "7") == "seq.json: provenance.object: must be a string, got 7");
+}

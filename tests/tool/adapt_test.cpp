@@ -273,6 +273,12 @@ TEST_CASE("adapt --out: writes the mapped grasp sequence, which demo show reads"
   CHECK(s.at("format") == "wbgrasp-grasp-sequence");
   CHECK(s.at("object").at("name") == "chess-pawn");
   CHECK(s.at("template") == 1);
+  const nlohmann::json& p = s.at("provenance");
+  CHECK(p.at("tool").get<std::string>().find("adapt") != std::string::npos);
+  CHECK(p.at("source").get<std::string>().find("template 1 (") == 0);
+  CHECK(p.at("object") == fs::path(pawn).filename().string());
+  CHECK(p.at("robot") == "humanoid.json");
+  CHECK(p.at("settings").get<std::string>().find("candidate 1 of ") == 0);
   const Run show = run(t.path, {"demo", "show", out.string()});
   CAPTURE(show.err);
   CHECK(show.code == 0);
@@ -357,4 +363,16 @@ TEST_CASE("learn: the shipped labels reproduce the shipped coefficients file byt
   REQUIRE(fs::exists(out));
   // the learning record's "labels" is the labels file's name, "labels.json", in both
   CHECK(slurp(out) == slurp(shipped_coefficients));
+}
+
+TEST_CASE("learn --leave-one-out: each object ranked by coefficients learned on the other 34" *
+          doctest::test_suite("learning-long")) {
+  TempDir t;
+  const Run r = run(t.path, {"learn", "--leave-one-out", "--out", (t.path / "c.json").string()});
+  CAPTURE(r.err);
+  REQUIRE(r.code == 0);
+  INFO(r.out);
+  // the README's out-of-sample figure (beside the in-sample 35 of 35)
+  CHECK(r.out.find("leave-one-out (learned on 34, the left-out object ranked): best candidate acceptable or optimal "
+                   "for 35 of 35, optimal for 29") != std::string::npos);
 }

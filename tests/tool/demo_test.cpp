@@ -98,6 +98,12 @@ TEST_CASE("demo record: a hand that never grasps leaves the jar on the table and
   CHECK(s["keyframes"][0]["kind"] == "start");
   CHECK(s["keyframes"][1]["kind"] == "end");
   CHECK(s["keyframes"][1]["touching"] == nlohmann::json::array({"table"}));
+  // where it came from: the command, its inputs by file name, the settings that shaped it
+  CHECK(s["provenance"]["tool"].get<std::string>().find("demo record") != std::string::npos);
+  CHECK(s["provenance"]["source"] == "hover.json");
+  CHECK(s["provenance"]["object"] == "jar.json");
+  CHECK(s["provenance"]["robot"] == "humanoid.json");
+  CHECK(s["provenance"]["settings"].get<std::string>().find("contact analytic, sample period 0.01 s") == 0);
   const Run text = run(t.path, {"demo", "show", out.string()});
   CHECK(text.code == 0);
   CHECK(text.out.find("2 keyframes (1 besides the start)") != std::string::npos);

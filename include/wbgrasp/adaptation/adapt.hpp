@@ -24,6 +24,7 @@
 #pragma once
 
 #include <algorithm>
+#include <concepts>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -36,9 +37,10 @@
 #include "wbgrasp/adaptation/normalized_coordinates.hpp"
 #include "wbgrasp/adaptation/quality.hpp"
 #include "wbgrasp/adaptation/volume_ratios.hpp"
+#include "wbgrasp/concepts/robot.hpp"
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
-#include "wbgrasp/robot/robot_model.hpp"
+#include "wbgrasp/robot/robot_traits.hpp"  // the core's RobotModel as a GraspingRobot
 
 namespace wbgrasp {
 
@@ -67,11 +69,13 @@ struct Adaptation {
 };
 
 /// The configuration of the mirrored robot (see the file comment): arms and hands swapped.
-[[nodiscard]] inline Eigen::VectorXd mirrored_configuration(const RobotModel& robot, const Eigen::VectorXd& q) {
+template <RobotKinematics R>
+requires std::same_as < robot_scalar_t<R>,
+double > [[nodiscard]] Eigen::VectorXd mirrored_configuration(const R& robot, const Eigen::VectorXd& q) {
   Eigen::VectorXd m = q;
   for (Side s : both_sides) {
-    robot.set_arm(other(s), robot.arm_angles(s, q), m);
-    robot.set_hand(other(s), robot.hand_angles(s, q), m);
+    set_arm_angles(robot, other(s), arm_angles_of(robot, s, q), m);
+    set_hand_angles(robot, other(s), hand_angles_of(robot, s, q), m);
   }
   return m;
 }
@@ -93,7 +97,9 @@ struct InitialGraspStart {
   Eigen::VectorXd q;
   std::array<std::optional<Preshape>, 2> preshapes{};
 };
-[[nodiscard]] inline InitialGraspStart initial_grasp_start(const RobotModel& robot, const Keyframe& kf, bool flipped) {
+template <RobotKinematics R>
+requires std::same_as < robot_scalar_t<R>,
+double > [[nodiscard]] InitialGraspStart initial_grasp_start(const R& robot, const Keyframe& kf, bool flipped) {
   InitialGraspStart r{flipped ? mirrored_configuration(robot, kf.q) : kf.q, {}};
   for (Side s : both_sides) {
     const HandState& h = kf.hands[index_of(s)];
@@ -181,32 +187,82 @@ inline std::vector<GroupShape> shapes_of(const PlacedObject& o, const GroupSet& 
 
 }  // namespace detail
 
+namespace detail {
+
+/// The key of an arm fit: the mapped contacts of the first arm keyframe (part, p_O and R_PO
+/// rounded to 1e-7) and the flip.
+inline std::vector<long long> arm_fit_key(const std::vector<KeyframeContact>& cs, bool flip) {
+  std::vector<long long> k{flip ? 1 : 0};
+  for (const auto& x : cs) {
+    k.push_back(static_cast<long long>(index_of(x.part)));
+    for (int i = 0; i < 3; ++i) k.push_back(std::llround(x.p_O[i] * 1e7));
+    for (int i = 0; i < 9; ++i) k.push_back(std::llround(x.R_PO(i / 3, i % 3) * 1e7));
+  }
+  return k;
+}
+
+/// Penalties 7 (contact distance) and 10 (left-out contacts) of a match into cand, the first arm keyframe's mapped
+/// contacts, and the salient group: the largest template group with non-table contacts (else the
+/// largest), into cand.salient_pair.
+inline std::vector<KeyframeContact> map_contacts(const GraspSequence& templ, const PreparedTemplate& T,
+                                                 const GroupMatch& m, const std::vector<GroupShape>& shapes_T,
+                                                 const std::vector<GroupShape>& shapes_N, AdaptationCandidate& cand) {
+  std::vector<KeyframeContact> first;
+  std::vector<bool> group_has_contact(m.template_groups.size(), false);
+  for (const auto& ref : T.contacts) {
+    if (ref.table) continue;
+    const MappedContact mc = map_one(contact_of(templ, ref), ref.primitive, m, shapes_T, shapes_N, T.placed);
+    cand.penalties[Penalty::contact_distance] += mc.displacement;
+    if (mc.left_out)
+      cand.penalties[Penalty::left_out_contacts] += 1;
+    else
+      group_has_contact[*m.template_groups.group_of(ref.primitive)] = true;
+    if (int(ref.keyframe) == T.first_arm_keyframe) first.push_back(mc.contact);
+  }
+  double best_volume = -1;
+  for (int pass = 0; pass < 2 && best_volume < 0; ++pass)
+    for (std::size_t g = 0; g < shapes_T.size(); ++g)
+      if ((pass == 1 || group_has_contact[g]) && shapes_T[g].volume > best_volume)
+        best_volume = shapes_T[g].volume, cand.salient_pair = g;
+  return first;
+}
+
+/// Penalties 1-6 of a match (the mismatched volume ratios) into cand.
+inline void volume_penalties(const PreparedTemplate& T, const PlacedObject& object,
+                             const VolumeSamplesTpl<double>& samples_N, const GroupMatch& m,
+                             AdaptationCandidate& cand) {
+  std::vector<std::pair<PrimitiveRun, PrimitiveRun>> pairs;
+  for (std::size_t g = 0; g < m.template_groups.size(); ++g)
+    pairs.emplace_back(m.template_groups.groups[g], m.object_groups.groups[m.pairing[g]]);
+  const VolumeRatiosTpl<double> v = mismatched_volume_ratios(T.placed.model, T.placed.X_MO, T.samples, object.model,
+                                                             object.X_MO, samples_N, pairs, m.R_NT, cand.salient_pair);
+  cand.penalties[Penalty::unscaled_template] = v.unscaled_template;
+  cand.penalties[Penalty::unscaled_object] = v.unscaled_object;
+  cand.penalties[Penalty::scaled_template] = v.scaled_template;
+  cand.penalties[Penalty::scaled_object] = v.scaled_object;
+  cand.penalties[Penalty::part_scaled_template] = v.part_scaled_template;
+  cand.penalties[Penalty::part_scaled_object] = v.part_scaled_object;
+}
+
+}  // namespace detail
+
 /// Scores every candidate alignment of the template sequence with the new object (6.2-6.5) and
 /// ranks them by quality with coefficients c. The robot is the one the template was recorded on.
 /// Complexity: O(candidates x (contacts + volume samples x primitives)) plus one arm fit per
-/// distinct first-keyframe mapping.
-[[nodiscard]] inline Adaptation adapt_candidates(const RobotModel& robot, const GraspSequence& templ,
-                                                 const PlacedObject& object, const QualityCoefficients& c,
-                                                 const AdaptOptions& opt = {}) {
+/// distinct first-keyframe mapping (fits are cached by the mapped contacts).
+template <GraspingRobot R>
+requires std::same_as < robot_scalar_t<R>,
+double > [[nodiscard]] Adaptation adapt_candidates(const R& robot, const GraspSequence& templ,
+                                                   const PlacedObject& object, const QualityCoefficients& c,
+                                                   const AdaptOptions& opt = {}) {
   Adaptation out;
   const detail::PreparedTemplate T = detail::prepare_template(templ, opt);
   out.first_arm_keyframe = T.first_arm_keyframe;
   const VolumeSamplesTpl<double> samples_N = make_volume_samples(object.model, object.X_MO, opt.volume);
   const MatchObject view_T = match_object(T.placed.model, T.placed.X_WM, T.placed.X_MO);
   const MatchObject view_N = match_object(object.model, object.X_WM, object.X_MO);
-  RobotData data(robot);
-
-  // arm fits keyed by the mapped contacts of the first arm keyframe (part, rounded p_O, R_PO)
-  std::map<std::vector<long long>, std::pair<double, double>> fit_cache;
-  auto key_of = [](const std::vector<KeyframeContact>& cs, bool flip) {
-    std::vector<long long> k{flip ? 1 : 0};
-    for (const auto& x : cs) {
-      k.push_back(static_cast<long long>(index_of(x.part)));
-      for (int i = 0; i < 3; ++i) k.push_back(std::llround(x.p_O[i] * 1e7));
-      for (int i = 0; i < 9; ++i) k.push_back(std::llround(x.R_PO(i / 3, i % 3) * 1e7));
-    }
-    return k;
-  };
+  robot_data_t<R> data = robot_traits<R>::make_data(robot);
+  std::map<std::vector<long long>, std::pair<double, double>> fit_cache;  // awkwardness, collision
 
   std::size_t index = 0;
   for_each_match(view_T, view_N, opt.match, [&](const GroupMatch& m) {
@@ -215,47 +271,11 @@ inline std::vector<GroupShape> shapes_of(const PlacedObject& o, const GroupSet& 
     cand.match = m;
     const std::vector<GroupShape> shapes_T = detail::shapes_of(T.placed, m.template_groups, m.flipped);
     const std::vector<GroupShape> shapes_N = detail::shapes_of(object, m.object_groups, false);
-
-    // penalties 7 and 10, and the first arm keyframe's mapped contacts
-    std::vector<KeyframeContact> first;
-    std::vector<bool> group_has_contact(m.template_groups.size(), false);
-    for (const auto& ref : T.contacts) {
-      if (ref.table) continue;
-      const detail::MappedContact mc =
-          detail::map_one(detail::contact_of(templ, ref), ref.primitive, m, shapes_T, shapes_N, T.placed);
-      cand.penalties[Penalty::contact_distance] += mc.displacement;
-      if (mc.left_out)
-        cand.penalties[Penalty::left_out_contacts] += 1;
-      else
-        group_has_contact[*m.template_groups.group_of(ref.primitive)] = true;
-      if (int(ref.keyframe) == T.first_arm_keyframe) first.push_back(mc.contact);
-    }
-
-    // the salient group: the largest template group with non-table contacts (else the largest)
-    std::size_t salient = 0;
-    double best_volume = -1;
-    for (int pass = 0; pass < 2 && best_volume < 0; ++pass)
-      for (std::size_t g = 0; g < shapes_T.size(); ++g)
-        if ((pass == 1 || group_has_contact[g]) && shapes_T[g].volume > best_volume)
-          best_volume = shapes_T[g].volume, salient = g;
-    cand.salient_pair = salient;
-
-    // penalties 1-6
-    std::vector<std::pair<PrimitiveRun, PrimitiveRun>> pairs;
-    for (std::size_t g = 0; g < m.template_groups.size(); ++g)
-      pairs.emplace_back(m.template_groups.groups[g], m.object_groups.groups[m.pairing[g]]);
-    const VolumeRatiosTpl<double> v = mismatched_volume_ratios(T.placed.model, T.placed.X_MO, T.samples, object.model,
-                                                               object.X_MO, samples_N, pairs, m.R_NT, salient);
-    cand.penalties[Penalty::unscaled_template] = v.unscaled_template;
-    cand.penalties[Penalty::unscaled_object] = v.unscaled_object;
-    cand.penalties[Penalty::scaled_template] = v.scaled_template;
-    cand.penalties[Penalty::scaled_object] = v.scaled_object;
-    cand.penalties[Penalty::part_scaled_template] = v.part_scaled_template;
-    cand.penalties[Penalty::part_scaled_object] = v.part_scaled_object;
-
-    // penalties 8 and 9
+    const std::vector<KeyframeContact> first = detail::map_contacts(templ, T, m, shapes_T, shapes_N, cand);
+    detail::volume_penalties(T, object, samples_N, m, cand);
+    // penalties 8 and 9 (6.4.3, 6.4.4)
     if (T.first_arm_keyframe >= 0 && !first.empty()) {
-      const auto key = key_of(first, m.flipped);
+      const auto key = detail::arm_fit_key(first, m.flipped);
       auto it = fit_cache.find(key);
       if (it == fit_cache.end()) {
         const Keyframe& kf = templ.keyframes[static_cast<std::size_t>(T.first_arm_keyframe)];
@@ -283,8 +303,10 @@ inline std::vector<GroupShape> shapes_of(const PlacedObject& o, const GroupSet& 
 /// pose while the template object has not moved (within 1 mm and 1 degree), afterwards the start
 /// pose moved by the template object's own displacement since its start (a guess, named so:
 /// adjustment decides the real pose).
-[[nodiscard]] inline GraspSequence map_sequence(const RobotModel& robot, const GraspSequence& templ,
-                                                const PlacedObject& object, const GroupMatch& m) {
+template <RobotKinematics R>
+requires std::same_as < robot_scalar_t<R>,
+double > [[nodiscard]] GraspSequence map_sequence(const R& robot, const GraspSequence& templ,
+                                                  const PlacedObject& object, const GroupMatch& m) {
   const PlacedObject T = place_on_table(templ.object);
   const std::vector<GroupShape> shapes_T = detail::shapes_of(T, m.template_groups, m.flipped);
   const std::vector<GroupShape> shapes_N = detail::shapes_of(object, m.object_groups, false);

@@ -104,14 +104,12 @@
 #include <variant>
 #include <vector>
 
+#include "wbgrasp/concepts/robot.hpp"
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/convex_distance.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
 #include "wbgrasp/geometry/table.hpp"
-#include "wbgrasp/robot/forward_kinematics.hpp"
-#include "wbgrasp/robot/inverse_kinematics.hpp"
-#include "wbgrasp/robot/robot_data.hpp"
-#include "wbgrasp/robot/robot_model.hpp"
+#include "wbgrasp/robot/robot_traits.hpp"  // the core's RobotModel as a GraspingRobot
 
 namespace wbgrasp {
 
@@ -277,36 +275,16 @@ void add_shape_collisions(const CollisionShapeTpl<S>& c, std::span<const PosedPr
   }
 }
 
-/// Collisions of the hand made of `links` (data must hold forward kinematics).
-template <Scalar S>
-HandCollisionTpl<S> hand_collisions(const RobotModelTpl<S>& robot, const RobotDataTpl<S>& data,
-                                    std::span<const int> links, std::span<const PosedPrimitive<S>> primitives,
-                                    const ArmFitOptionsTpl<S>& opt) {
+/// Collisions of a side's hand (its part's collision shapes; data must hold forward kinematics).
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+HandCollisionTpl<S> hand_collisions(const R& robot, const robot_data_t<R>& data, Side side,
+                                    std::span<const PosedPrimitive<S>> primitives, const ArmFitOptionsTpl<S>& opt) {
   using Kind = typename CollisionShapeTpl<S>::Kind;
   HandCollisionTpl<S> out;
-  for (int l : links) {
-    const LinkTpl<S>& L = robot.link(l);
-    const RigidTransform<S>& X = link_pose(data, l);
-    for (const auto& s : L.spheres) {
-      const Vec3<S> c = X * s.p_LC;
-      add_shape_collisions(CollisionShapeTpl<S>{Kind::sphere, c, c, s.radius}, primitives, opt, out);
-    }
-    if (opt.use_capsules)
-      for (const auto& c : L.capsules)
-        add_shape_collisions(CollisionShapeTpl<S>{Kind::capsule, X * c.p_LA, X * c.p_LB, c.radius}, primitives, opt,
-                             out);
-  }
+  for (const PartShapeTpl<S>& ps : robot_traits<R>::part_collision_shapes(robot, data, hand_part(side)))
+    if (ps.shape.kind == Kind::sphere || opt.use_capsules) add_shape_collisions(ps.shape, primitives, opt, out);
   out.score = opt.object_weight * out.object_depth + opt.table_weight * out.table_depth;
   if (out.colliding > 0) out.push /= static_cast<S>(out.colliding);
-  return out;
-}
-
-/// The links of a side's hand (tagged with its hand part).
-template <Scalar S>
-std::vector<int> hand_links(const RobotModelTpl<S>& robot, Side side) {
-  std::vector<int> out;
-  for (int l = 0; l < robot.link_count(); ++l)
-    if (robot.link(l).part == hand_part(side)) out.push_back(l);
   return out;
 }
 
@@ -324,27 +302,17 @@ constexpr std::optional<Side> arm_side_of(BodyPart p) {
   return std::nullopt;
 }
 
-/// An upper bound on how far the point p_L of link `link` can be from the arm's first joint: the
-/// lengths of the straight links between the arm's successive joint origins (rigid, read off
-/// the configuration in data) plus the point's distance from the last one. O(chain).
-template <Scalar S>
-S arm_reach(const RobotModelTpl<S>& robot, const RobotDataTpl<S>& data, Side side, int link, const Vec3<S>& p_L) {
-  const auto& joints = robot.arm(side).joints;
-  S reach{};
-  for (std::size_t k = 1; k < joints.size(); ++k)
-    reach += (link_pose(data, joints[k]).p - link_pose(data, joints[k - 1]).p).norm();
-  return reach + (link_pose(data, link) * p_L - link_pose(data, joints.back()).p).norm();
-}
-
 /// Sum of the distances of a side's lower and upper arm contact points from their targets, at the
 /// configuration in data.
-template <Scalar S>
-S arm_part_error(const RobotModelTpl<S>& robot, const RobotDataTpl<S>& data, Side side,
-                 std::span<const KeyframeContact> contacts, const RigidTransform<S>& X_WO) {
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+S arm_part_error(const R& robot, const robot_data_t<R>& data, Side side, std::span<const KeyframeContact> contacts,
+                 const RigidTransform<S>& X_WO) {
   S sum{};
   for (const KeyframeContact& c : contacts)
     if (c.part == lower_arm_part(side) || c.part == upper_arm_part(side))
-      sum += (body_part_pose(robot, data, c.part) * Vec3<S>(c.p_P.template cast<S>()) - contact_target(c, X_WO)).norm();
+      sum += (robot_traits<R>::body_part_pose(robot, data, c.part) * Vec3<S>(c.p_P.template cast<S>()) -
+              contact_target(c, X_WO))
+                 .norm();
   return sum;
 }
 
@@ -364,16 +332,17 @@ struct ArmPartTargets {
   Mat3<S> palm_orientation = Mat3<S>::Identity();
 };
 
-template <Scalar S>
-ArmPartTargets<S> arm_part_targets(const RobotModelTpl<S>& robot, const RobotDataTpl<S>& data, Side side,
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+ArmPartTargets<S> arm_part_targets(const R& robot, const robot_data_t<R>& data, Side side,
                                    std::span<const KeyframeContact> contacts, const RigidTransform<S>& X_WO) {
-  const Vec3<S> o = link_pose(data, robot.arm(side).joints[0]).p;
+  using T = robot_traits<R>;
+  const Vec3<S> o = T::arm_point(robot, data, side, ArmPoint::shoulder);
   Vec3<S> shift = Vec3<S>::Zero(), from = Vec3<S>::Zero(), to = Vec3<S>::Zero();
   int lower = 0, upper = 0;
   for (const KeyframeContact& c : contacts) {
     const bool is_lower = c.part == lower_arm_part(side);
     if (!is_lower && c.part != upper_arm_part(side)) continue;
-    const Vec3<S> p = body_part_pose(robot, data, c.part) * Vec3<S>(c.p_P.template cast<S>());
+    const Vec3<S> p = T::body_part_pose(robot, data, c.part) * Vec3<S>(c.p_P.template cast<S>());
     const Vec3<S> t = contact_target(c, X_WO);
     if (is_lower) {
       shift += t - p;
@@ -384,21 +353,22 @@ ArmPartTargets<S> arm_part_targets(const RobotModelTpl<S>& robot, const RobotDat
       ++upper;
     }
   }
-  const Vec3<S> e = elbow_point(robot, data, side), w = palm_point(robot, data, side);
+  const Vec3<S> e = T::arm_point(robot, data, side, ArmPoint::elbow);
+  const Vec3<S> w = T::arm_point(robot, data, side, ArmPoint::palm);
   ArmPartTargets<S> out;
-  out.palm_orientation = link_pose(data, robot.hand(side).palm).R;
+  out.palm_orientation = T::palm_frame(robot, data, side).R;
   if (lower > 0) {
     shift /= static_cast<S>(lower);
     out.elbow += static_cast<S>(lower) * (e + shift);
     out.palm += static_cast<S>(lower) * (w + shift);
   }
   if (upper > 0) {
-    const Mat3<S> R = from.norm() > S(0) && to.norm() > S(0)
-                          ? Mat3<S>(Eigen::Quaternion<S>::FromTwoVectors(from, to).toRotationMatrix())
-                          : Mat3<S>::Identity();
-    out.elbow += static_cast<S>(upper) * (o + R * (e - o));
-    out.palm += static_cast<S>(upper) * (o + R * (w - o));
-    out.palm_orientation = R * out.palm_orientation;
+    const Mat3<S> turn = from.norm() > S(0) && to.norm() > S(0)
+                             ? Mat3<S>(Eigen::Quaternion<S>::FromTwoVectors(from, to).toRotationMatrix())
+                             : Mat3<S>::Identity();
+    out.elbow += static_cast<S>(upper) * (o + turn * (e - o));
+    out.palm += static_cast<S>(upper) * (o + turn * (w - o));
+    out.palm_orientation = turn * out.palm_orientation;
   }
   const S n = static_cast<S>(std::max(1, lower + upper));
   out.elbow /= n;
@@ -412,13 +382,12 @@ ArmPartTargets<S> arm_part_targets(const RobotModelTpl<S>& robot, const RobotDat
 /// configuration whose forward kinematics `data` holds (see the file comment for the measure).
 /// Complexity: O(hand shapes * primitives) distance queries, pruned by bounding boxes; allocates
 /// the hand's link list and the primitives' poses.
-template <Scalar S>
-[[nodiscard]] HandCollisionTpl<S> hand_collisions(const RobotModelTpl<S>& robot, const RobotDataTpl<S>& data, Side side,
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+[[nodiscard]] HandCollisionTpl<S> hand_collisions(const R& robot, const robot_data_t<R>& data, Side side,
                                                   const ObjectModelTpl<S>& object, const RigidTransform<S>& X_WM,
                                                   const ArmFitOptionsTpl<S>& options = {}) {
-  const std::vector<int> links = detail::hand_links(robot, side);
   const auto primitives = detail::posed_primitives(object, X_WM);
-  return detail::hand_collisions<S>(robot, data, links, primitives, options);
+  return detail::hand_collisions(robot, data, side, std::span<const detail::PosedPrimitive<S>>(primitives), options);
 }
 
 /// Fits the arms to the desired contacts of the first keyframe in which an arm touches the
@@ -441,13 +410,156 @@ template <Scalar S>
 /// Complexity: see the file comment; per fitted arm at most 1 (+ arm_part_passes - 1) +
 /// push_attempts IK solves and 1 + push_attempts hand collision checks (about 20 us in all for one
 /// reachable hand contact on the humanoid).
+namespace detail {
+
+/// The IK request of a side's fit: the options' weights, tolerances and effort.
 template <Scalar S>
-[[nodiscard]] ArmFitTpl<S> fit_initial_grasp(const RobotModelTpl<S>& robot, RobotDataTpl<S>& data,
-                                             const VectorX<S>& q_start, const RigidTransform<S>& X_WO,
-                                             const ObjectModelTpl<S>& object, const RigidTransform<S>& X_WM,
-                                             std::span<const KeyframeContact> contacts,
+ArmIkRequestTpl<S> fit_request(Side s, const ArmFitOptionsTpl<S>& options) {
+  ArmIkRequestTpl<S> req;
+  req.side = s;
+  req.orientation_weight = options.orientation_weight * options.orientation_weight;
+  req.position_tolerance = options.position_tolerance;
+  req.orientation_tolerance = options.orientation_tolerance;
+  req.max_iterations = options.ik_max_iterations;
+  req.stall_relative_decrease = S(options.ik_stall);
+  req.starts = options.ik_starts;
+  req.seed = options.seed + index_of(s);
+  return req;
+}
+
+/// The palm targets of a side's hand contact (the file comment, "Targets"); one start only when
+/// the contact lies beyond the arm's reach.
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+void aim_at_hand_contact(const R& robot, const robot_data_t<R>& data, Side s, const KeyframeContact& c,
+                         const RigidTransform<S>& X_WO, ArmIkRequestTpl<S>& req) {
+  using T = robot_traits<R>;
+  const RigidTransform<S> X_WP = T::body_part_pose(robot, data, hand_part(s));
+  // the palm point and the palm frame in the part frame (rigid on the palm)
+  const Vec3<S> p_P_palm = X_WP.inverse() * T::arm_point(robot, data, s, ArmPoint::palm);
+  const Mat3<S> R_PH = X_WP.R.transpose() * T::palm_frame(robot, data, s).R;
+  const Mat3<S> R_target = X_WO.R * c.R_PO.template cast<S>().transpose();
+  const Vec3<S> o_target = contact_target(c, X_WO) - R_target * Vec3<S>(c.p_P.template cast<S>());
+  req.palm_position = Vec3<S>(o_target + R_target * p_P_palm);
+  req.palm_orientation = Mat3<S>(R_target * R_PH);
+  // beyond the arm's reach no restart can do better than the warm start's least squares
+  if ((contact_target(c, X_WO) - T::arm_point(robot, data, s, ArmPoint::shoulder)).norm() >
+      T::arm_reach(robot, data, s, hand_part(s), Vec3<S>(c.p_P.template cast<S>())))
+    req.starts = 1;
+}
+
+/// 6.4.3 for one side: the IK passes toward its contacts, the angles into fit.q (data then holds
+/// forward kinematics of fit.q); leaves req ready for the push-outs.
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+void fit_side(const R& robot, robot_data_t<R>& data, Side s, const RigidTransform<S>& X_WO,
+              std::span<const KeyframeContact> contacts, const ArmFitOptionsTpl<S>& options, ArmIkRequestTpl<S>& req,
+              ArmFitTpl<S>& fit) {
+  using T = robot_traits<R>;
+  ArmSideFitTpl<S>& sf = fit.sides[index_of(s)];
+  req = fit_request(s, options);
+  if (sf.hand_contacts > 0)
+    aim_at_hand_contact(robot, data, s, *std::ranges::find(contacts, hand_part(s), &KeyframeContact::part), X_WO, req);
+  const int passes = sf.arm_part_contacts > 0 ? std::max(1, options.arm_part_passes) : 1;
+  if (sf.arm_part_contacts > 0) req.elbow_weight = sf.hand_contacts > 0 ? options.arm_part_elbow_weight : S(1);
+  ArmIkResultTpl<S> ik;
+  for (int pass = 0; pass < passes; ++pass) {
+    if (sf.arm_part_contacts > 0) {
+      const ArmPartTargets<S> t = arm_part_targets(robot, data, s, contacts, X_WO);
+      req.elbow_position = t.elbow;
+      if (sf.hand_contacts == 0) {
+        req.palm_position = t.palm;
+        req.palm_orientation = t.palm_orientation;
+      }
+    }
+    if (pass > 0) req.starts = 1;
+    ik = T::solve_arm_ik(robot, data, fit.q, req);  // data: FK of fit.q with the arm at ik.angles
+    ++fit.ik_calls;
+    set_arm_angles(robot, s, ik.angles, fit.q);
+    if (sf.arm_part_contacts > 0 && arm_part_error(robot, data, s, contacts, X_WO) <= options.position_tolerance)
+      break;  // the arm-part contacts are made: no further pass
+  }
+  req.starts = 1;  // push-outs start from the fit, and move it a little
+  req.max_iterations = options.push_ik_max_iterations;
+  sf.status = ik.status;
+  sf.ik_palm_error = ik.palm_error;
+  sf.ik_elbow_error = ik.elbow_error;
+}
+
+/// The objective at the minimum, evaluated at the contact points themselves (data holds forward
+/// kinematics of fit.q).
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+void score_contacts(const R& robot, const robot_data_t<R>& data, const RigidTransform<S>& X_WO,
+                    std::span<const KeyframeContact> contacts, const ArmFitOptionsTpl<S>& options, ArmFitTpl<S>& fit) {
+  for (const KeyframeContact& c : contacts) {
+    const auto side = arm_side_of(c.part);
+    if (!side) continue;
+    ArmSideFitTpl<S>& sf = fit.sides[index_of(*side)];
+    const RigidTransform<S> X_WP = robot_traits<R>::body_part_pose(robot, data, c.part);
+    const S e = (X_WP * Vec3<S>(c.p_P.template cast<S>()) - contact_target(c, X_WO)).norm();
+    sf.position_error += e;
+    sf.awkwardness += e;
+    if (c.part == hand_part(*side)) {
+      const S angle = rotation_angle<S>(X_WP.R, X_WO.R * c.R_PO.template cast<S>().transpose());
+      sf.orientation_error += angle;
+      sf.awkwardness += options.orientation_weight * angle;
+    }
+  }
+}
+
+/// 6.4.4 for one fitted side: the collisions at the fit (sf.initial, data holding FK of fit.q),
+/// then up to push_attempts push-outs, the best kept (its angles into fit.q_collision).
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+void push_out(const R& robot, robot_data_t<R>& data, Side s, std::span<const PosedPrimitive<S>> primitives,
+              const ArmFitOptionsTpl<S>& options, ArmIkRequestTpl<S>& req, ArmFitTpl<S>& fit) {
+  ArmSideFitTpl<S>& sf = fit.sides[index_of(s)];
+  HandCollisionTpl<S> current = sf.initial;
+  VectorX<S> q_push = fit.q;
+  for (int k = 1; k <= options.push_attempts && current.colliding > 0; ++k) {
+    if (req.palm_position) *req.palm_position += current.push;
+    if (req.elbow_position) *req.elbow_position += current.push;
+    const ArmIkResultTpl<S> ik = robot_traits<R>::solve_arm_ik(robot, data, q_push, req);
+    ++fit.ik_calls;
+    ++sf.attempts;
+    set_arm_angles(robot, s, ik.angles, q_push);
+    current = hand_collisions(robot, data, s, primitives, options);
+    if (current.score < sf.best.score) {
+      sf.best = current;
+      sf.best_attempt = k;
+      set_arm_angles(robot, s, ik.angles, fit.q_collision);
+    } else if (options.stop_pushing_when_no_better) {
+      break;  // tossed back and forth (6.4.4): further pushes rarely help
+    }
+  }
+}
+
+}  // namespace detail
+
+/// Fits the arms to the desired contacts of the first keyframe in which an arm touches the
+/// object, and scores the fit's awkwardness (6.4.3) and collisions (6.4.4). See the file comment
+/// for the method and its approximations.
+///
+/// @param robot, data   the robot (any GraspingRobot) and a workspace (on return it holds forward
+///                      kinematics of some configuration the fit tried)
+/// @param q_start       the configuration the fit starts from (warm start of every arm; arms without
+///                      contacts keep their angles)
+/// @param X_WO          the new object's frame in the world at its start pose (PlacedObject::X_WO())
+/// @param object, X_WM  the new object and its model frame in the world (PlacedObject::X_WM), for collisions
+/// @param contacts      the desired contacts (hands', lower and upper arms'; others are ignored),
+///                      points in the object frame O, as KeyframeContact (double, cast to S)
+/// @param hand_preshapes each hand's preshape at that keyframe: a fitted hand is set to its open
+///                      joint vector; nullopt keeps q_start's hand angles
+/// @param options       weights, push-out, IK effort
+/// @return the two penalties (metres), the angles, per-side details and the IK calls made
+///
+/// Complexity: see the file comment; per fitted arm at most 1 (+ arm_part_passes - 1) +
+/// push_attempts IK solves and 1 + push_attempts hand collision checks (about 20 us in all for one
+/// reachable hand contact on the humanoid).
+template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
+[[nodiscard]] ArmFitTpl<S> fit_initial_grasp(const R& robot, robot_data_t<R>& data, const VectorX<S>& q_start,
+                                             const RigidTransform<S>& X_WO, const ObjectModelTpl<S>& object,
+                                             const RigidTransform<S>& X_WM, std::span<const KeyframeContact> contacts,
                                              const std::array<std::optional<Preshape>, 2>& hand_preshapes,
                                              const ArmFitOptionsTpl<S>& options = {}) {
+  using T = robot_traits<R>;
   ArmFitTpl<S> fit;
   fit.q = q_start;
   for (const KeyframeContact& c : contacts) {
@@ -462,118 +574,29 @@ template <Scalar S>
   }
   for (Side s : both_sides)
     if (fit.sides[index_of(s)].fitted && hand_preshapes[index_of(s)])
-      robot.set_hand(s, robot.preshape(s, *hand_preshapes[index_of(s)]).open, fit.q);
+      set_hand_angles(robot, s, T::preshape(robot, s, *hand_preshapes[index_of(s)]).open, fit.q);
 
-  // ---- 6.4.3: the awkwardness fit, one IK per arm -----------------------------------------------
+  // 6.4.3: the awkwardness fit, one IK per arm, and the objective at the minimum
   std::array<ArmIkRequestTpl<S>, 2> requests;
-  ArmIkResultTpl<S> ik;
-  forward_kinematics(robot, data, fit.q);
+  T::forward_kinematics(robot, data, fit.q);
+  for (Side s : both_sides)
+    if (fit.sides[index_of(s)].fitted)
+      detail::fit_side(robot, data, s, X_WO, contacts, options, requests[index_of(s)], fit);
+  detail::score_contacts(robot, data, X_WO, contacts, options, fit);
+
+  // 6.4.4: collisions of the fitted hands, and the push-outs
+  const auto posed = detail::posed_primitives(object, X_WM);
+  const std::span<const detail::PosedPrimitive<S>> primitives(posed);
   for (Side s : both_sides) {
     ArmSideFitTpl<S>& sf = fit.sides[index_of(s)];
     if (!sf.fitted) continue;
-    ArmIkRequestTpl<S>& req = requests[index_of(s)];
-    req.side = s;
-    req.orientation_weight = options.orientation_weight * options.orientation_weight;
-    req.position_tolerance = options.position_tolerance;
-    req.orientation_tolerance = options.orientation_tolerance;
-    req.max_iterations = options.ik_max_iterations;
-    req.stall_relative_decrease = S(options.ik_stall);
-    req.starts = options.ik_starts;
-    req.seed = options.seed + index_of(s);
-    if (sf.hand_contacts > 0) {
-      const auto it = std::ranges::find(contacts, hand_part(s), &KeyframeContact::part);
-      const RigidTransform<S> X_WP = body_part_pose(robot, data, hand_part(s));
-      const ArmTpl<S>& arm = robot.arm(s);
-      // the palm point and the palm link in the part frame (rigid on the palm)
-      const Vec3<S> p_P_palm = X_WP.inverse() * point_in_world(data, arm.palm);
-      const Mat3<S> R_PH = X_WP.R.transpose() * link_pose(data, robot.hand(s).palm).R;
-      const Mat3<S> R_target = X_WO.R * it->R_PO.template cast<S>().transpose();
-      const Vec3<S> o_target = detail::contact_target(*it, X_WO) - R_target * Vec3<S>(it->p_P.template cast<S>());
-      req.palm_position = Vec3<S>(o_target + R_target * p_P_palm);
-      req.palm_orientation = Mat3<S>(R_target * R_PH);
-      // beyond the arm's reach no restart can do better than the warm start's least squares
-      if ((detail::contact_target(*it, X_WO) - link_pose(data, arm.joints[0]).p).norm() >
-          detail::arm_reach(robot, data, s, *robot.part_link(hand_part(s)), Vec3<S>(it->p_P.template cast<S>())))
-        req.starts = 1;
-    }
-    const int passes = sf.arm_part_contacts > 0 ? std::max(1, options.arm_part_passes) : 1;
-    if (sf.arm_part_contacts > 0) req.elbow_weight = sf.hand_contacts > 0 ? options.arm_part_elbow_weight : S(1);
-    for (int pass = 0; pass < passes; ++pass) {
-      if (sf.arm_part_contacts > 0) {
-        const detail::ArmPartTargets<S> t = detail::arm_part_targets(robot, data, s, contacts, X_WO);
-        req.elbow_position = t.elbow;
-        if (sf.hand_contacts == 0) {
-          req.palm_position = t.palm;
-          req.palm_orientation = t.palm_orientation;
-        }
-      }
-      if (pass > 0) req.starts = 1;
-      solve_arm_ik(robot, data, fit.q, req, ik);  // data: FK of fit.q with the arm at ik.angles
-      ++fit.ik_calls;
-      robot.set_arm(s, ik.angles, fit.q);
-      if (sf.arm_part_contacts > 0 &&
-          detail::arm_part_error(robot, data, s, contacts, X_WO) <= options.position_tolerance)
-        break;  // the arm-part contacts are made: no further pass
-    }
-    req.starts = 1;  // push-outs start from the fit, and move it a little
-    req.max_iterations = options.push_ik_max_iterations;
-    sf.status = ik.status;
-    sf.ik_palm_error = ik.palm_error;
-    sf.ik_elbow_error = ik.elbow_error;
-  }
-
-  // The objective at the minimum, evaluated at the contact points themselves (data holds forward
-  // kinematics of fit.q: the last IK solved from it).
-  for (const KeyframeContact& c : contacts) {
-    const auto side = detail::arm_side_of(c.part);
-    if (!side) continue;
-    ArmSideFitTpl<S>& sf = fit.sides[index_of(*side)];
-    const RigidTransform<S> X_WP = body_part_pose(robot, data, c.part);
-    const S e = (X_WP * Vec3<S>(c.p_P.template cast<S>()) - detail::contact_target(c, X_WO)).norm();
-    sf.position_error += e;
-    sf.awkwardness += e;
-    if (c.part == hand_part(*side)) {
-      const S angle = detail::rotation_angle<S>(X_WP.R, X_WO.R * c.R_PO.template cast<S>().transpose());
-      sf.orientation_error += angle;
-      sf.awkwardness += options.orientation_weight * angle;
-    }
-  }
-
-  // ---- 6.4.4: collisions of the fitted hands, and the push-outs ----------------------------------
-  const auto primitives = detail::posed_primitives(object, X_WM);
-  std::array<std::vector<int>, 2> links;
-  for (Side s : both_sides) {
-    ArmSideFitTpl<S>& sf = fit.sides[index_of(s)];
-    if (!sf.fitted) continue;
-    links[index_of(s)] = detail::hand_links(robot, s);
-    sf.initial = detail::hand_collisions<S>(robot, data, links[index_of(s)], primitives, options);
+    sf.initial = detail::hand_collisions(robot, data, s, primitives, options);
     sf.best = sf.initial;
   }
   fit.q_collision = fit.q;
-  VectorX<S> q_push = fit.q;
-  for (Side s : both_sides) {
-    ArmSideFitTpl<S>& sf = fit.sides[index_of(s)];
-    if (!sf.fitted) continue;
-    ArmIkRequestTpl<S>& req = requests[index_of(s)];
-    HandCollisionTpl<S> current = sf.initial;
-    q_push = fit.q;
-    for (int k = 1; k <= options.push_attempts && current.colliding > 0; ++k) {
-      if (req.palm_position) *req.palm_position += current.push;
-      if (req.elbow_position) *req.elbow_position += current.push;
-      solve_arm_ik(robot, data, q_push, req, ik);
-      ++fit.ik_calls;
-      ++sf.attempts;
-      robot.set_arm(s, ik.angles, q_push);
-      current = detail::hand_collisions<S>(robot, data, links[index_of(s)], primitives, options);
-      if (current.score < sf.best.score) {
-        sf.best = current;
-        sf.best_attempt = k;
-        robot.set_arm(s, ik.angles, fit.q_collision);
-      } else if (options.stop_pushing_when_no_better) {
-        break;  // tossed back and forth (6.4.4): further pushes rarely help
-      }
-    }
-  }
+  for (Side s : both_sides)
+    if (fit.sides[index_of(s)].fitted)
+      detail::push_out(robot, data, s, primitives, options, requests[index_of(s)], fit);
   for (const ArmSideFitTpl<S>& sf : fit.sides) {
     fit.awkwardness += sf.awkwardness;
     fit.collision += sf.best.score;

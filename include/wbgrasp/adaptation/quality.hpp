@@ -267,4 +267,40 @@ template <Scalar S>
   return r;
 }
 
+/// The learning judged out of sample (leave-one-out): for each object, coefficients learned on all
+/// the others and the label of that object's best candidate under them.
+template <Scalar S>
+struct LeaveOneOutTpl {
+  std::vector<CandidateLabel> best;  ///< per object: the worst label among its tied best candidates
+  std::size_t acceptable = 0;        ///< objects whose best is acceptable or optimal
+  std::size_t optimal = 0;           ///< objects whose best is optimal
+};
+using LeaveOneOut = LeaveOneOutTpl<double>;
+
+/// Leave-one-out learning: objects.size() runs of learn_coefficients, each on the other objects
+/// from `start` with `opt`, the left-out object ranked by the result.
+/// Complexity: objects.size() times learn_coefficients on objects.size() - 1 objects.
+template <Scalar S>
+[[nodiscard]] LeaveOneOutTpl<S> leave_one_out(std::span<const LabelledObjectTpl<S>> objects,
+                                              const QualityCoefficientsTpl<S>& start,
+                                              const AnnealingOptionsTpl<S>& opt = {}) {
+  LeaveOneOutTpl<S> out;
+  std::vector<LabelledObjectTpl<S>> rest;
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    rest.clear();
+    for (std::size_t j = 0; j < objects.size(); ++j)
+      if (j != k) rest.push_back(objects[j]);
+    const AnnealingResultTpl<S> r = learn_coefficients(std::span<const LabelledObjectTpl<S>>(rest), start, opt);
+    const std::span<const LabelledObjectTpl<S>> one(&objects[k], 1);
+    const CandidateLabel label = objects_with_best_at_least(one, r.coefficients, CandidateLabel::optimal) == 1 ? CandidateLabel::optimal
+                                 : objects_with_best_at_least(one, r.coefficients, CandidateLabel::acceptable) == 1
+                                     ? CandidateLabel::acceptable
+                                     : CandidateLabel::unacceptable;
+    out.best.push_back(label);
+    out.acceptable += label >= CandidateLabel::acceptable;
+    out.optimal += label == CandidateLabel::optimal;
+  }
+  return out;
+}
+
 }  // namespace wbgrasp

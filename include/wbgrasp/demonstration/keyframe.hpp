@@ -106,12 +106,24 @@ struct Keyframe {
 };
 
 /// A demonstration's gist: its keyframes, with the object and the robot they were recorded on.
+/// Where a sequence came from, for a reader of its file: the program and command that wrote it,
+/// its inputs by file name, and the settings that shaped it. Free text, not read by any stage.
+struct SequenceProvenance {
+  std::string tool;      ///< program, version and command: "wbgrasp 0.1.0 demo record"
+  std::string source;    ///< what it was made from: the stream file, or the template sequence and its database
+  std::string object;    ///< the object file
+  std::string robot;     ///< the robot file
+  std::string settings;  ///< the settings that shape the result ("contact analytic, merge window 0.05 s, ...")
+  friend bool operator==(const SequenceProvenance&, const SequenceProvenance&) = default;
+};
+
 struct GraspSequence {
   std::string name;
   std::optional<int> template_id;   ///< the template grasp (5.3) it demonstrates, if any
   std::string robot;                ///< the robot model's name
   ObjectModel object;               ///< the object, as placed at the start
   std::vector<Keyframe> keyframes;  ///< start first, end last
+  std::optional<SequenceProvenance> provenance;  ///< who wrote it from what, if known
 };
 
 }  // namespace wbgrasp

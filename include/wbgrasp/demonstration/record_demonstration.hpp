@@ -1,14 +1,13 @@
 // wbgrasp: replaying a demonstration stream in a world and recording its grasp sequence
 // (thesis 4.1-4.3).
 //
-// record_demonstration drives any model of the World concept (concepts/world.hpp) through a
-// DemonstrationStream: every sample_period it interpolates the stream's targets (stream.hpp),
-// turns each arm's palm and elbow targets into arm angles by inverse kinematics (solve_arm_ik,
-// 3.3.1, started from the previous command so the arm moves continuously), moves the command
-// toward them by at most RecordOptions::max_joint_step per joint (limit_joint_step: near the
-// workspace edge a solution can jump) and gives it to the arm servos; hand commands go to the
-// grasp controllers (3.3.2). The robot is placed once, at the start (reset); after that only the
-// servos move it, and the object moves only by physics.
+// record_demonstration drives any model of the World concept (concepts/world.hpp) holding any
+// model of the GraspingRobot concept (concepts/robot.hpp) through a DemonstrationStream: every sample_period it
+// interpolates the stream's targets (stream.hpp), turns each arm's palm and elbow targets into arm angles by the
+// robot's inverse kinematics (3.3.1, started from the previous command so the arm moves continuously), moves the
+// command toward them by at most RecordOptions::max_joint_step per joint (limit_joint_step: near the workspace edge a
+// solution can jump) and gives it to the arm servos; hand commands go to the grasp controllers (3.3.2). The robot is
+// placed once, at the start (reset); after that only the servos move it, and the object moves only by physics.
 //
 // At every tick it samples the world: configuration, object pose, contacts, and the parts the
 // object touches. The start state is the first tick (or, if the world reports the object's
@@ -38,20 +37,19 @@
 #include <array>
 #include <bitset>
 #include <cmath>
+#include <concepts>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "wbgrasp/concepts/robot.hpp"
 #include "wbgrasp/concepts/world.hpp"
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/demonstration/reduce_keyframes.hpp"
 #include "wbgrasp/demonstration/stream.hpp"
 #include "wbgrasp/geometry/nearest_point.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
-#include "wbgrasp/robot/forward_kinematics.hpp"
-#include "wbgrasp/robot/inverse_kinematics.hpp"
-#include "wbgrasp/robot/robot_data.hpp"
-#include "wbgrasp/robot/robot_model.hpp"
+#include "wbgrasp/robot/robot_traits.hpp"  // the core's RobotModel as a GraspingRobot
 
 namespace wbgrasp {
 
@@ -145,12 +143,13 @@ struct DemoSample {
   std::array<KeyframeContact, 2> knuckle{};  ///< each hand's knuckle contact at this tick
 };
 
-inline KeyframeContact knuckle_contact(const RobotModel& robot, const RobotData& data, const ObjectModel& model,
-                                       const RigidTransform<double>& X_WM, const RigidTransform<double>& X_WO,
-                                       Side side) {
-  const Vec3<double> k_W = knuckle_point(robot, data, side);
+template <GraspingRobot R>
+KeyframeContact knuckle_contact(const R& robot, const robot_data_t<R>& data, const ObjectModel& model,
+                                const RigidTransform<double>& X_WM, const RigidTransform<double>& X_WO, Side side) {
+  using T = robot_traits<R>;
+  const Vec3<double> k_W = T::knuckle_point(robot, data, side);
   const NearestPoint<double> np = nearest_point(model, X_WM, k_W);
-  const RigidTransform<double> X_WP = body_part_pose(robot, data, hand_part(side));
+  const RigidTransform<double> X_WP = T::body_part_pose(robot, data, hand_part(side));
   KeyframeContact c;
   c.part = hand_part(side);
   c.p_O = X_WO.inverse() * np.point;
@@ -200,183 +199,185 @@ inline std::vector<BodyPart> parts_of(const PartSet& s) {
   return out;
 }
 
-}  // namespace detail
+/// The replay's commands: the arms by inverse kinematics from the previous command, the hands'
+/// commands as the stream gives them.
+template <GraspingRobot R>
+struct ReplayCommands {
+  const R& robot;
+  robot_data_t<R>& data;
+  const RecordOptions& options;
+  RecordReport& report;
+  Eigen::VectorXd q;
+  std::array<HandCommand, 2> hands{};
 
-/// Replays `stream` in `world` with `object` placed at its table pose, and records the reduced
-/// grasp sequence (see the file comment). `world` must hold `robot` and `object` (it is reset
-/// here). Deterministic for a deterministic world.
-template <World W>
-[[nodiscard]] Recording record_demonstration(const RobotModel& robot, W& world, const PlacedObject& object,
-                                             const DemonstrationStream& stream, const RecordOptions& options = {}) {
-  Recording out;
-  RecordReport& report = out.report;
-  RobotData data(robot);
-  const double dt = options.sample_period > 0 ? options.sample_period : 0.01;
-  const double t_end = std::max(stream.end_time, stream.samples.empty() ? 0.0 : stream.samples.back().time);
-
-  // ---- start: the arms at the first targets (a full search), the hands open in their preshapes
-  Eigen::VectorXd q_cmd = robot.neutral_configuration();
-  // starts > 1 places the arm (no step limit); 1 tracks from the previous command, the step limited
-  auto solve = [&](Side side, const ArmTargets& tg, int starts) {
-    const ArmIkResult r = solve_arm_ik(robot, data, q_cmd, tracking_ik_request(side, tg, options, starts));
+  /// starts > 1 places the arm (no step limit); 1 tracks from the previous command, the step limited.
+  void solve(Side side, const ArmTargets& tg, int starts) {
+    const ArmIkResult r = robot_traits<R>::solve_arm_ik(robot, data, q, tracking_ik_request(side, tg, options, starts));
     if (starts > 1) {
-      robot.set_arm(side, r.angles, q_cmd);
+      set_arm_angles(robot, side, r.angles, q);
     } else {
-      const ArmVectorTpl<double> previous = robot.arm_angles(side, q_cmd);
+      const ArmVectorTpl<double> previous = arm_angles_of(robot, side, q);
       const ArmVectorTpl<double> next = limit_joint_step(previous, r.angles, options.max_joint_step);
       if (next != r.angles) ++report.limited_steps;
-      robot.set_arm(side, next, q_cmd);
+      set_arm_angles(robot, side, next, q);
     }
     report.worst_palm_error = std::max(report.worst_palm_error, r.palm_error);
     report.worst_elbow_error = std::max(report.worst_elbow_error, r.elbow_error);
-  };
-  std::array<HandCommand, 2> hand_cmd{};
+  }
+};
+
+/// The world's state now: configuration, object pose, contacts (obstacles left out) and each
+/// hand's knuckle contact. X_OM: the object's model frame in its object frame.
+template <GraspingRobot R, World W>
+DemoSample sample_world(const R& robot, robot_data_t<R>& data, const W& world, const ObjectModel& model,
+                        const RigidTransform<double>& X_OM, const std::array<HandCommand, 2>& hands) {
+  using T = robot_traits<R>;
+  DemoSample s;
+  s.time = world.time();
+  s.q = world.q();
+  s.X_WO = world.object_pose();
+  s.hands = hands;
+  T::forward_kinematics(robot, data, s.q);
+  for (const auto& c : world.contacts()) {
+    const BodyPart part = c.part;
+    if (role_of(part) == BodyPartRole::obstacle) continue;
+    s.touching.set(index_of(part));
+    KeyframeContact k;
+    k.part = part;
+    k.p_O = c.p_O;
+    k.p_P = c.p_P;
+    k.n_O = s.X_WO.R.transpose() * Vec3<double>(c.n_W);
+    const RigidTransform<double> X_WP = T::body_part_pose(robot, data, part);
+    k.R_PO = X_WP.R.transpose() * s.X_WO.R;
+    k.distance = -static_cast<double>(c.depth);
+    k.force = static_cast<double>(c.force);
+    s.contacts.push_back(k);
+  }
+  const RigidTransform<double> X_WM = s.X_WO * X_OM;
+  for (Side side : both_sides) s.knuckle[index_of(side)] = knuckle_contact(robot, data, model, X_WM, s.X_WO, side);
+  return s;
+}
+
+/// Replays the stream tick by tick (see the file comment) and returns every tick's sample, the
+/// reset state first.
+template <GraspingRobot R, World W>
+std::vector<DemoSample> replay_stream(const R& robot, W& world, const PlacedObject& object,
+                                      const DemonstrationStream& stream, const RecordOptions& options,
+                                      RecordReport& report) {
+  using T = robot_traits<R>;
+  robot_data_t<R> data = T::make_data(robot);
+  const double dt = options.sample_period > 0 ? options.sample_period : 0.01;
+  const double t_end = std::max(stream.end_time, stream.samples.empty() ? 0.0 : stream.samples.back().time);
+
+  // the start: the arms at the first targets (a full search), the hands open in their preshapes
+  ReplayCommands<R> cmd{robot, data, options, report, T::neutral_configuration(robot)};
   for (Side side : both_sides) {
     const ArmTargets tg = targets_at(stream, side, 0.0);
-    if (tg.has_arm_target()) solve(side, tg, 16);
-    hand_cmd[index_of(side)] = tg.hand;
-    robot.set_hand(side, robot.preshape(side, tg.hand.preshape).open, q_cmd);
+    if (tg.has_arm_target()) cmd.solve(side, tg, 16);
+    cmd.hands[index_of(side)] = tg.hand;
+    set_hand_angles(robot, side, T::preshape(robot, side, tg.hand.preshape).open, cmd.q);
   }
-  world.reset(q_cmd, object.X_WO());
-  for (Side side : both_sides) world.command_hand(side, hand_cmd[index_of(side)]);
+  world.reset(cmd.q, object.X_WO());
+  for (Side side : both_sides) world.command_hand(side, cmd.hands[index_of(side)]);
 
-  const RigidTransform<double> X_OM = object.X_WO().inverse() * object.X_WM;  // model frame in the object frame
-  std::vector<detail::DemoSample> samples;
-  auto take_sample = [&] {
-    detail::DemoSample s;
-    s.time = world.time();
-    s.q = world.q();
-    s.X_WO = world.object_pose();
-    s.hands = hand_cmd;
-    forward_kinematics(robot, data, s.q);
-    for (const auto& c : world.contacts()) {
-      const BodyPart part = c.part;
-      if (role_of(part) == BodyPartRole::obstacle) continue;
-      s.touching.set(index_of(part));
-      KeyframeContact k;
-      k.part = part;
-      k.p_O = c.p_O;
-      k.p_P = c.p_P;
-      k.n_O = s.X_WO.R.transpose() * Vec3<double>(c.n_W);
-      const RigidTransform<double> X_WP = body_part_pose(robot, data, part);
-      k.R_PO = X_WP.R.transpose() * s.X_WO.R;
-      k.distance = -static_cast<double>(c.depth);
-      k.force = static_cast<double>(c.force);
-      s.contacts.push_back(k);
-    }
-    const RigidTransform<double> X_WM = s.X_WO * X_OM;
-    for (Side side : both_sides)
-      s.knuckle[index_of(side)] = detail::knuckle_contact(robot, data, object.model, X_WM, s.X_WO, side);
-    samples.push_back(std::move(s));
-  };
-
-  // ---- replay
-  take_sample();
+  const RigidTransform<double> X_OM = object.X_WO().inverse() * object.X_WM;
+  std::vector<DemoSample> samples;
+  samples.push_back(sample_world(robot, data, world, object.model, X_OM, cmd.hands));
   for (int tick = 1;; ++tick) {
     const double t1 = std::min(t_end, tick * dt);
     if (t1 <= world.time() + 1e-12) break;
     for (Side side : both_sides) {
       const ArmTargets tg = targets_at(stream, side, t1);
-      if (tg.has_arm_target()) solve(side, tg, 1);
-      if (!(tg.hand == hand_cmd[index_of(side)])) {
-        hand_cmd[index_of(side)] = tg.hand;
+      if (tg.has_arm_target()) cmd.solve(side, tg, 1);
+      if (!(tg.hand == cmd.hands[index_of(side)])) {
+        cmd.hands[index_of(side)] = tg.hand;
         world.command_hand(side, tg.hand);
       }
     }
-    if constexpr (requires { world.move_joints_to(q_cmd, dt); })
-      world.move_joints_to(q_cmd, t1 - world.time());
+    if constexpr (requires { world.move_joints_to(cmd.q, dt); })
+      world.move_joints_to(cmd.q, t1 - world.time());
     else
-      world.set_joint_targets(q_cmd);
+      world.set_joint_targets(cmd.q);
     world.step_to(t1);
-    take_sample();
+    samples.push_back(sample_world(robot, data, world, object.model, X_OM, cmd.hands));
   }
-  report.ticks = static_cast<int>(samples.size()) - 1;
+  return samples;
+}
 
-  // ---- the start state (4.2): the object at rest on the table
-  std::size_t first = 0;
-  if (!samples[0].touching.test(index_of(BodyPart::table)))
-    for (std::size_t i = 1; i < samples.size() && samples[i].time <= options.start_window + 1e-12; ++i)
-      if (samples[i].touching.test(index_of(BodyPart::table))) {
-        first = i;
-        break;
-      }
+/// The start state (4.2): the reset sample, or the first within start_window that touches the
+/// table when the reset sample does not.
+inline std::size_t start_sample(const std::vector<DemoSample>& samples, const RecordOptions& options) {
+  if (samples[0].touching.test(index_of(BodyPart::table))) return 0;
+  for (std::size_t i = 1; i < samples.size() && samples[i].time <= options.start_window + 1e-12; ++i)
+    if (samples[i].touching.test(index_of(BodyPart::table))) return i;
+  return 0;
+}
 
-  // ---- keyframe candidates (4.2): changes of the touching set between ticks
+/// Keyframe candidates (4.2): every change of the touching set between ticks after `first`, and
+/// the sample each one's keyframe would record (a loss: the last tick that still had it).
+struct Candidates {
   std::vector<PartChange> events;
-  std::vector<std::size_t> event_sample;  // the sample each event's keyframe would record
+  std::vector<std::size_t> sample;
+};
+inline Candidates keyframe_candidates(const std::vector<DemoSample>& samples, std::size_t first) {
+  Candidates out;
   for (std::size_t i = first + 1; i < samples.size(); ++i) {
-    const detail::PartSet gained = samples[i].touching & ~samples[i - 1].touching;
-    const detail::PartSet lost = samples[i - 1].touching & ~samples[i].touching;
+    const PartSet gained = samples[i].touching & ~samples[i - 1].touching;
+    const PartSet lost = samples[i - 1].touching & ~samples[i].touching;
     for (BodyPart p : all_body_parts) {
       if (lost.test(index_of(p))) {
-        events.push_back({samples[i].time, false, p});
-        event_sample.push_back(i - 1);
+        out.events.push_back({samples[i].time, false, p});
+        out.sample.push_back(i - 1);
       }
       if (gained.test(index_of(p))) {
-        events.push_back({samples[i].time, true, p});
-        event_sample.push_back(i);
+        out.events.push_back({samples[i].time, true, p});
+        out.sample.push_back(i);
       }
     }
   }
-  report.candidates = events;
+  return out;
+}
 
-  // ---- reduction (4.2.1)
-  struct Collect {
-    const std::vector<PartChange>& e;
-    RecordReport& r;
-    void bump(std::size_t a, std::size_t b) { r.bumps.push_back({e[a], e[b]}); }
-    void momentary_loss(std::size_t a, std::size_t b) { r.momentary_losses.push_back({e[a], e[b]}); }
-  } collect{events, report};
-  const std::vector<EventGroup> groups = reduce_keyframes(events, options.reduction, collect);
-
-  // ---- keyframes (4.3)
-  auto keyframe_at = [&](std::size_t i, KeyframeKind kind) {
-    const detail::DemoSample& s = samples[i];
-    Keyframe k;
-    k.kind = kind;
-    k.time = s.time;
-    k.q = s.q;
-    k.X_WO = s.X_WO;
-    k.touching = detail::parts_of(s.touching);
-    for (const KeyframeContact& c : s.contacts)
-      if (c.part != BodyPart::left_hand && c.part != BodyPart::right_hand) k.contacts.push_back(c);
-    for (Side side : both_sides) {
-      HandState& h = k.hands[index_of(side)];
-      const HandCommand& cmd = s.hands[index_of(side)];
-      h.grasping = cmd.grasp;
-      h.preshape = cmd.preshape;
-      h.force = cmd.force;
-      const bool touching = s.touching.test(index_of(hand_part(side)));
-      if (!touching && !cmd.grasp) continue;
-      std::vector<const KeyframeContact*> window;
-      if (cmd.grasp)
-        for (std::size_t j = i + 1; j-- > 0;) {
-          if (samples[j].time < s.time - options.hand_window) break;
-          if (!samples[j].hands[index_of(side)].grasp) break;
-          window.push_back(&samples[j].knuckle[index_of(side)]);
-        }
-      if (window.empty()) window.push_back(&s.knuckle[index_of(side)]);
-      h.contact = detail::average(window);
-    }
-    return k;
-  };
-  GraspSequence& seq = out.sequence;
-  seq.name = stream.name;
-  seq.template_id = stream.template_id;
-  seq.robot = robot.name();
-  seq.object = object.model;
-  seq.keyframes.push_back(keyframe_at(first, KeyframeKind::start));
-  for (const EventGroup& g : groups) {
-    Keyframe k = keyframe_at(event_sample[g.events.back()], KeyframeKind::contact);
-    for (std::size_t e : g.events) k.events.push_back(events[e]);
-    seq.keyframes.push_back(std::move(k));
+/// The keyframe of sample i (4.3): its state, its non-hand contacts, and each hand's knuckle
+/// contact (averaged over hand_window while the hand grasps).
+inline Keyframe keyframe_at(const std::vector<DemoSample>& samples, std::size_t i, KeyframeKind kind,
+                            const RecordOptions& options) {
+  const DemoSample& s = samples[i];
+  Keyframe k;
+  k.kind = kind;
+  k.time = s.time;
+  k.q = s.q;
+  k.X_WO = s.X_WO;
+  k.touching = parts_of(s.touching);
+  for (const KeyframeContact& c : s.contacts)
+    if (c.part != BodyPart::left_hand && c.part != BodyPart::right_hand) k.contacts.push_back(c);
+  for (Side side : both_sides) {
+    HandState& h = k.hands[index_of(side)];
+    const HandCommand& cmd = s.hands[index_of(side)];
+    h.grasping = cmd.grasp;
+    h.preshape = cmd.preshape;
+    h.force = cmd.force;
+    const bool touching = s.touching.test(index_of(hand_part(side)));
+    if (!touching && !cmd.grasp) continue;
+    std::vector<const KeyframeContact*> window;
+    if (cmd.grasp)
+      for (std::size_t j = i + 1; j-- > 0;) {
+        if (samples[j].time < s.time - options.hand_window) break;
+        if (!samples[j].hands[index_of(side)].grasp) break;
+        window.push_back(&samples[j].knuckle[index_of(side)]);
+      }
+    if (window.empty()) window.push_back(&s.knuckle[index_of(side)]);
+    h.contact = average(window);
   }
-  seq.keyframes.push_back(keyframe_at(samples.size() - 1, KeyframeKind::end));
+  return k;
+}
 
-  // ---- held at the end?
-  const detail::DemoSample& last = samples.back();
+/// Whether the object is held at the end (the file comment), into the report.
+inline void judge_held(const std::vector<DemoSample>& samples, std::size_t first, const RecordOptions& options,
+                       RecordReport& report) {
+  const DemoSample& last = samples.back();
   if (samples.size() >= 2) {
-    const detail::DemoSample& prev = samples[samples.size() - 2];
+    const DemoSample& prev = samples[samples.size() - 2];
     const double span = last.time - prev.time;
     report.end_speed = span > 0 ? (last.X_WO.p - prev.X_WO.p).norm() / span : 0;
   }
@@ -393,6 +394,48 @@ template <World W>
   else if (report.end_speed >= options.held_speed)
     report.why_not_held = "the object is still moving at the end (" + std::to_string(report.end_speed) + " m/s)";
   report.held = report.why_not_held.empty();
+}
+
+}  // namespace detail
+
+/// Replays `stream` in `world` with `object` placed at its table pose, and records the reduced
+/// grasp sequence (see the file comment). `world` must hold `robot` and `object` (it is reset
+/// here). Deterministic for a deterministic world.
+template <GraspingRobot R, World W>
+requires std::same_as < robot_scalar_t<R>,
+double > [[nodiscard]] Recording record_demonstration(const R& robot, W& world, const PlacedObject& object,
+                                                      const DemonstrationStream& stream,
+                                                      const RecordOptions& options = {}) {
+  Recording out;
+  RecordReport& report = out.report;
+  const std::vector<detail::DemoSample> samples = detail::replay_stream(robot, world, object, stream, options, report);
+  report.ticks = static_cast<int>(samples.size()) - 1;
+  const std::size_t first = detail::start_sample(samples, options);
+  const detail::Candidates cand = detail::keyframe_candidates(samples, first);
+  report.candidates = cand.events;
+
+  // reduction (4.2.1), then one keyframe per group at its last event (4.3)
+  struct Collect {
+    const std::vector<PartChange>& e;
+    RecordReport& r;
+    void bump(std::size_t a, std::size_t b) { r.bumps.push_back({e[a], e[b]}); }
+    void momentary_loss(std::size_t a, std::size_t b) { r.momentary_losses.push_back({e[a], e[b]}); }
+  } collect{cand.events, report};
+  const std::vector<EventGroup> groups = reduce_keyframes(cand.events, options.reduction, collect);
+
+  GraspSequence& seq = out.sequence;
+  seq.name = stream.name;
+  seq.template_id = stream.template_id;
+  seq.robot = robot_traits<R>::name(robot);
+  seq.object = object.model;
+  seq.keyframes.push_back(detail::keyframe_at(samples, first, KeyframeKind::start, options));
+  for (const EventGroup& g : groups) {
+    Keyframe k = detail::keyframe_at(samples, cand.sample[g.events.back()], KeyframeKind::contact, options);
+    for (std::size_t e : g.events) k.events.push_back(cand.events[e]);
+    seq.keyframes.push_back(std::move(k));
+  }
+  seq.keyframes.push_back(detail::keyframe_at(samples, samples.size() - 1, KeyframeKind::end, options));
+  detail::judge_held(samples, first, options, report);
   return out;
 }
 

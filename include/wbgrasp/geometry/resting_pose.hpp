@@ -32,6 +32,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "wbgrasp/geometry/placement.hpp"
@@ -211,6 +212,74 @@ S first_descent_to(S B, S C, S D) {
   return best;
 }
 
+/// rest_on_table's height tolerance for a ball to count as touching (a fraction of the object's
+/// size plus twice the largest rim polygon's sag) and its balance tolerance.
+template <Scalar S>
+std::pair<S, S> rest_tolerances(const ObjectModelTpl<S>& m, const RestRequestTpl<S>& req) {
+  const S size = std::max(bounding_box(m, RigidTransform<S>{}).sizes().maxCoeff(), std::numeric_limits<S>::min());
+  S rim_sag = S(0);  // largest gap between a rim circle and its polygon
+  for (const auto& p : m.primitives)
+    if (const auto* c = std::get_if<CylinderTpl<S>>(&p))
+      rim_sag =
+          std::max(rim_sag, c->radius * (S(1) - std::cos(std::numbers::pi_v<S> / S(std::max(3, req.rim_samples)))));
+  return {req.support_tolerance * size + S(2) * rim_sag, req.balance_tolerance * size};
+}
+
+/// The stand-in balls at a pose: world centres and heights above the table.
+template <Scalar S>
+struct BallsAt {
+  std::vector<Vec3<S>> c_W;
+  std::vector<S> h;
+};
+
+/// Lowers X_WM until its lowest ball touches z = 0, and returns the balls there.
+template <Scalar S>
+BallsAt<S> lower_onto_table(const std::vector<SampleBall<S>>& balls, RigidTransform<S>& X_WM) {
+  BallsAt<S> at{std::vector<Vec3<S>>(balls.size()), std::vector<S>(balls.size())};
+  S h_min = std::numeric_limits<S>::infinity();
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    at.c_W[i] = X_WM * balls[i].centre;
+    h_min = std::min(h_min, at.c_W[i].z() - balls[i].radius);
+  }
+  X_WM.p.z() -= h_min;
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    at.c_W[i].z() -= h_min;
+    at.h[i] = at.c_W[i].z() - balls[i].radius;
+  }
+  return at;
+}
+
+/// One tip (see the top of this header): about the support edge (balls i, j; a vertex when
+/// i == j) nearest the centre of mass, signed so that it goes down, by the angle at which the
+/// next ball reaches the table. False when no ball would (impossible for a solid object).
+template <Scalar S>
+bool tip_once(const std::vector<SampleBall<S>>& balls, const BallsAt<S>& at, std::size_t i, std::size_t j,
+              const PolygonNearest<S>& near, const Vec3<S>& com_W, S z_tol, RigidTransform<S>& X_WM) {
+  const Vec3<S> o = at.c_W[i];
+  Vec3<S> axis;
+  if (i != j) {
+    axis = (at.c_W[j] - at.c_W[i]).normalized();
+  } else {
+    const Vec2<S> d = (com_W.template head<2>() - near.point).normalized();
+    axis = Vec3<S>(-d.y(), d.x(), S(0));  // z cross d
+  }
+  if (axis.cross(com_W - o).z() > S(0)) axis = -axis;
+  // Ball k's height after turning by t about (o, axis): its centre is o + v_par + v_perp cos t +
+  // (axis x v) sin t with v = c_k - o; it reaches the table when that height equals its radius.
+  S angle = std::numeric_limits<S>::infinity();
+  for (std::size_t k = 0; k < balls.size(); ++k) {
+    if (at.h[k] <= z_tol) continue;  // touching already: on the axis, or rising
+    const Vec3<S> v = at.c_W[k] - o;
+    const Vec3<S> v_par = v.dot(axis) * axis;
+    angle = std::min(angle, first_descent_to((v - v_par).z(), axis.cross(v).z(), balls[k].radius - o.z() - v_par.z()));
+  }
+  if (!(angle < std::numbers::pi_v<S>)) return false;
+  const Mat3<S> R_turn = Eigen::AngleAxis<S>(angle, axis).toRotationMatrix();
+  X_WM.R = Eigen::Quaternion<S>(R_turn * X_WM.R).normalized().toRotationMatrix();
+  X_WM.p = R_turn * (X_WM.p - o) + o;
+  return true;
+}
+
 }  // namespace detail
 
 /// How the model, put down on the table at m.placement (table_pose: lowest point on z = 0, centre
@@ -238,81 +307,33 @@ RestResultTpl<S> rest_on_table(const ObjectModelTpl<S>& m, const RestRequestTpl<
   }
   const RigidTransform<S> X_start = table_pose(m);
   const Vec3<S> com_M = mass_properties(m).com;
-  const S size = std::max(bounding_box(m, RigidTransform<S>{}).sizes().maxCoeff(), std::numeric_limits<S>::min());
-  S rim_sag = S(0);  // largest gap between a rim circle and its polygon
-  for (const auto& p : m.primitives)
-    if (const auto* c = std::get_if<CylinderTpl<S>>(&p))
-      rim_sag =
-          std::max(rim_sag, c->radius * (S(1) - std::cos(std::numbers::pi_v<S> / S(std::max(3, req.rim_samples)))));
-  const S z_tol = req.support_tolerance * size + S(2) * rim_sag;
-  const S balance_tol = req.balance_tolerance * size;
+  const auto [z_tol, balance_tol] = detail::rest_tolerances(m, req);
   const std::vector<detail::SampleBall<S>> balls = detail::stand_in_balls(m, X_start.R, req.rim_samples);
 
   RigidTransform<S> X_WM = X_start;
-  std::vector<Vec3<S>> c_W(balls.size());  // ball centres in the world
-  std::vector<S> h(balls.size());          // ball heights above the table
   Vec3<S> com_W;
   for (;;) {
-    S h_min = std::numeric_limits<S>::infinity();
-    for (std::size_t i = 0; i < balls.size(); ++i) {
-      c_W[i] = X_WM * balls[i].centre;
-      h_min = std::min(h_min, c_W[i].z() - balls[i].radius);
-    }
-    X_WM.p.z() -= h_min;  // keep the lowest ball on the table
-    for (std::size_t i = 0; i < balls.size(); ++i) {
-      c_W[i].z() -= h_min;
-      h[i] = c_W[i].z() - balls[i].radius;
-    }
+    const detail::BallsAt<S> at = detail::lower_onto_table(balls, X_WM);
     com_W = X_WM * com_M;
-
     std::vector<std::size_t> support;
     std::vector<Vec2<S>> contact;
     for (std::size_t i = 0; i < balls.size(); ++i)
-      if (h[i] <= z_tol) {
+      if (at.h[i] <= z_tol) {
         support.push_back(i);
-        contact.push_back(c_W[i].template head<2>());
+        contact.push_back(at.c_W[i].template head<2>());
       }
     const std::vector<std::size_t> hull = detail::convex_hull_2d(contact);
     res.support_polygon.clear();
     for (std::size_t k : hull) res.support_polygon.push_back(contact[k]);
-    const Vec2<S> g = com_W.template head<2>();
-    const detail::PolygonNearest<S> near = detail::nearest_on_polygon(res.support_polygon, g);
+    const detail::PolygonNearest<S> near =
+        detail::nearest_on_polygon(res.support_polygon, Vec2<S>(com_W.template head<2>()));
     res.support_margin = near.signed_distance;
     if (near.signed_distance >= -balance_tol) break;  // stable
-    if (res.steps >= req.max_steps) {
+    if (res.steps >= req.max_steps ||
+        !detail::tip_once(balls, at, support[hull[near.a]], support[hull[near.b]], near, com_W, z_tol, X_WM)) {
       res.converged = false;
       break;
     }
-
-    // The axis: through ball i's centre, along the line to ball j's centre on an edge, else
-    // horizontal and perpendicular to g - n. Signed so the centre of mass goes down.
-    const std::size_t i = support[hull[near.a]], j = support[hull[near.b]];
-    const Vec3<S> o = c_W[i];
-    Vec3<S> axis;
-    if (i != j) {
-      axis = (c_W[j] - c_W[i]).normalized();
-    } else {
-      const Vec2<S> d = (g - near.point).normalized();
-      axis = Vec3<S>(-d.y(), d.x(), S(0));  // z cross d
-    }
-    if (axis.cross(com_W - o).z() > S(0)) axis = -axis;
-    // Ball k's height after turning by t about (o, axis): its centre is o + v_par + v_perp cos t +
-    // (axis x v) sin t with v = c_k - o; it reaches the table when that height equals its radius.
-    S angle = std::numeric_limits<S>::infinity();
-    for (std::size_t k = 0; k < balls.size(); ++k) {
-      if (h[k] <= z_tol) continue;  // touching already: on the axis, or rising
-      const Vec3<S> v = c_W[k] - o;
-      const Vec3<S> v_par = v.dot(axis) * axis;
-      angle = std::min(
-          angle, detail::first_descent_to((v - v_par).z(), axis.cross(v).z(), balls[k].radius - o.z() - v_par.z()));
-    }
-    if (!(angle < std::numbers::pi_v<S>)) {  // cannot happen for a solid object; do not loop
-      res.converged = false;
-      break;
-    }
-    const Mat3<S> R_turn = Eigen::AngleAxis<S>(angle, axis).toRotationMatrix();
-    X_WM.R = Eigen::Quaternion<S>(R_turn * X_WM.R).normalized().toRotationMatrix();
-    X_WM.p = R_turn * (X_WM.p - o) + o;
     res.tipped = true;
     ++res.steps;
   }

@@ -2,6 +2,8 @@
 //
 //   { "format": "wbgrasp-grasp-sequence", "version": 1,
 //     "name": "palm-top", "template": 3, "robot": "humanoid",
+//     "provenance": {"tool": "wbgrasp 0.1.0 demo record", "source": "3-palm-top.stream.json",
+//                    "object": "jar.json", "robot": "humanoid.json", "settings": "contact analytic, ..."},
 //     "object": { ...an object document (io/object_json.hpp)... },
 //     "keyframes": [
 //       { "kind": "contact", "time": 2.43,
@@ -19,7 +21,8 @@
 //
 // SI units; rotations as 3x3 row-major matrices (they read back bit for bit; a rotation that is
 // not orthonormal to 1e-6 is an error). Kinds: start, contact, end, table_depart. Part names as in
-// robot/body_part.hpp. The first keyframe must be the start and the last the end. Unknown keys
+// robot/body_part.hpp. "provenance" (optional, five strings, each optional) says who wrote the
+// file from what (SequenceProvenance); no stage reads it. The first keyframe must be the start and the last the end. Unknown keys
 // and keys given twice are errors; messages name the file, the JSON path and the bad value.
 // Writing is deterministic and atomic.
 #pragma once
@@ -123,14 +126,45 @@ inline Keyframe read_keyframe(const JsonField& f) {
   return k;
 }
 
+inline SequenceProvenance read_provenance(const JsonField& f) {
+  f.expect_object({"tool", "source", "object", "robot", "settings"}, "the provenance");
+  SequenceProvenance p;
+  auto text = [&](const char* key, std::string& out) {
+    if (auto v = f.optional(key)) out = v->string();
+  };
+  text("tool", p.tool);
+  text("source", p.source);
+  text("object", p.object);
+  text("robot", p.robot);
+  text("settings", p.settings);
+  return p;
+}
+
+inline std::string format_provenance(const SequenceProvenance& p) {
+  std::string out = "{";
+  bool first = true;
+  auto text = [&](const char* key, const std::string& v) {
+    if (v.empty()) return;
+    out += std::string(first ? "" : ",\n                 ") + "\"" + key + "\": " + json_string(v);
+    first = false;
+  };
+  text("tool", p.tool);
+  text("source", p.source);
+  text("object", p.object);
+  text("robot", p.robot);
+  text("settings", p.settings);
+  return out + "}";
+}
+
 inline GraspSequence read_sequence_document(const JsonField& root) {
-  root.expect_object({"format", "version", "name", "template", "robot", "object", "keyframes"});
+  root.expect_object({"format", "version", "name", "template", "robot", "provenance", "object", "keyframes"});
   expect_format(root, sequence_format_name);
   GraspSequence s;
   s.name = root.required("name").string();
   if (auto t = root.optional("template"))
     s.template_id = static_cast<int>(t->integer(min_template_id, max_template_id));
   s.robot = root.required("robot").string();
+  if (auto p = root.optional("provenance")) s.provenance = read_provenance(*p);
   s.object = read_object_document(root.required("object"));
   const JsonField list = root.required("keyframes");
   const auto keyframes = list.elements("an array of keyframes");
@@ -205,6 +239,7 @@ inline Result<std::string> format_sequence(const GraspSequence& s, std::string_v
   out += "  \"name\": " + json_string(s.name) + ",\n";
   if (s.template_id) out += "  \"template\": " + std::to_string(*s.template_id) + ",\n";
   out += "  \"robot\": " + json_string(s.robot) + ",\n";
+  if (s.provenance) out += "  \"provenance\": " + detail::format_provenance(*s.provenance) + ",\n";
   out += "  \"object\": " + detail::indent(obj, "  ").substr(2) + ",\n";
   out += "  \"keyframes\": [\n";
   for (std::size_t i = 0; i < s.keyframes.size(); ++i) {

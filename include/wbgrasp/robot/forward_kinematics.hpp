@@ -108,6 +108,19 @@ void append_world_collision_shapes(const RobotModelTpl<S>& model, const RobotDat
   }
 }
 
+/// An upper bound on how far the point p_L of link `link` can be from the arm's first joint: the
+/// lengths of the straight links between the arm's successive joint origins (rigid, read off
+/// the configuration in data) plus the point's distance from the last one. O(chain).
+template <Scalar S>
+[[nodiscard]] S arm_reach(const RobotModelTpl<S>& robot, const RobotDataTpl<S>& data, Side side, int link,
+                          const Vec3<S>& p_L) {
+  const auto& joints = robot.arm(side).joints;
+  S reach{};
+  for (std::size_t k = 1; k < joints.size(); ++k)
+    reach += (link_pose(data, joints[k]).p - link_pose(data, joints[k - 1]).p).norm();
+  return reach + (link_pose(data, link) * p_L - link_pose(data, joints.back()).p).norm();
+}
+
 /// Every collision shape of the robot in the world (see append_world_collision_shapes).
 template <Scalar S>
 [[nodiscard]] std::vector<PartShapeTpl<S>> world_collision_shapes(const RobotModelTpl<S>& model,

@@ -34,50 +34,6 @@
 
 namespace wbgrasp {
 
-/// What an arm inverse-kinematics query asks for: targets (any of the three; none given means
-/// "stay at the initial guess"), weights of their squared errors, tolerances, effort.
-template <Scalar S>
-struct ArmIkRequestTpl {
-  Side side = Side::right;
-  std::optional<Vec3<S>> palm_position;     ///< p_W target for the arm's palm point, m
-  std::optional<Mat3<S>> palm_orientation;  ///< R_W target for the palm link frame
-  std::optional<Vec3<S>> elbow_position;    ///< p_W target for the arm's elbow point, m
-  S palm_weight = S(1);                     ///< weight of |palm error|^2, 1/m^2 (relative)
-  S elbow_weight = S(1);                    ///< weight of |elbow error|^2
-  S orientation_weight = S(0.01);           ///< weight of (palm angle error)^2 (about; m^2/rad^2: 1 rad ~ 0.1 m)
-  S position_tolerance = S(1e-4);           ///< a position target is met within this distance, m
-  S orientation_tolerance = S(1e-3);        ///< the orientation target is met within this angle, rad
-  int max_iterations = 100;                 ///< per start
-  int starts = 16;  ///< 1: the initial guess only; more: seeded restarts (16 reach 1000 of 1000 random reachable poses)
-  std::uint64_t seed = 1;  ///< seeds the restarts (same inputs and seed, same result)
-  /// Stall test (0: off, the default): a start ends as a local minimum once `stall_steps`
-  /// accepted steps in a row each lowered the cost by less than this fraction of it. For callers
-  /// that only need the residual of targets that may be out of reach (adaptation's awkwardness,
-  /// 6.4.3), where the last iterations creep toward a limit.
-  S stall_relative_decrease = S(0);
-  int stall_steps = 3;
-};
-
-enum class IkStatus : std::uint8_t {
-  reached,          ///< every given target met within its tolerance
-  local_minimum,    ///< no start met the targets; the best stationary point found (unreachable targets)
-  iteration_limit,  ///< no start met the targets or became stationary within max_iterations
-};
-
-/// What an arm inverse-kinematics query found: the best angles over all starts and their errors.
-template <Scalar S>
-struct ArmIkResultTpl {
-  ArmVectorTpl<S> angles = ArmVectorTpl<S>::Zero();  ///< rad, within the limits, shoulder first
-  S palm_error{};                                    ///< distance of the palm point from its target, m (0 if none)
-  S elbow_error{};                                   ///< distance of the elbow point from its target, m (0 if none)
-  S orientation_error{};                             ///< angle between palm frame and target, rad (0 if none)
-  S cost{};                                          ///< half the weighted sum of squared residuals
-  int iterations = 0;                                ///< residual evaluations over all starts
-  int starts_used = 0;                               ///< starts tried
-  IkStatus status = IkStatus::iteration_limit;
-  [[nodiscard]] bool reached() const { return status == IkStatus::reached; }
-};
-
 namespace detail {
 
 template <Scalar S>

@@ -39,22 +39,11 @@
 #include <utility>
 #include <vector>
 
-#include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/concepts/body_part.hpp"
+#include "wbgrasp/concepts/geometry.hpp"
+#include "wbgrasp/concepts/robot.hpp"  // VectorX, ArmVectorTpl, HandVectorTpl, PreshapeTpl
 
 namespace wbgrasp {
-
-template <Scalar S>
-using VectorX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-
-/// Joints per arm (3 shoulder, 1 elbow, 3 wrist) and per hand (3.2).
-inline constexpr std::size_t arm_joint_count = 7;
-inline constexpr std::size_t hand_joint_count = 17;
-
-template <Scalar S>
-using ArmVectorTpl = Eigen::Matrix<S, arm_joint_count, 1>;
-template <Scalar S>
-using HandVectorTpl = Eigen::Matrix<S, hand_joint_count, 1>;
 
 /// The fingers of a hand, in the order of the hand's joints.
 enum class Finger : std::uint8_t { thumb, index, middle, ring, little };
@@ -143,14 +132,6 @@ struct ArmTpl {
   PointOnLinkTpl<S> palm;
 };
 
-/// An open and a closed joint vector for the 17 hand joints (Figure 3.3); the grasp controller
-/// moves from open toward closed until the fingers touch.
-template <Scalar S>
-struct PreshapeTpl {
-  HandVectorTpl<S> open = HandVectorTpl<S>::Zero();    ///< rad
-  HandVectorTpl<S> closed = HandVectorTpl<S>::Zero();  ///< rad
-};
-
 /// One hand: its 17 joints (link indices) in hand_joint_layout order, the palm link, the knuckle
 /// point of the middle finger (on the palm, so the fingers do not move it) and the three preshapes.
 template <Scalar S>
@@ -185,153 +166,185 @@ std::string num(S v) {
   return buf;
 }
 
+inline std::string at(std::string_view array, std::size_t i) {
+  return std::string(array) + "[" + std::to_string(i) + "]";
+}
+
+template <Scalar S>
+std::string positive_problem(const std::string& path, S v) {
+  if (!std::isfinite(v) || !(v > 0)) return path + ": must be a finite number > 0, got " + num(v);
+  return {};
+}
+template <Scalar S>
+std::string nonnegative_problem(const std::string& path, S v) {
+  if (!std::isfinite(v) || v < 0) return path + ": must be a finite number >= 0, got " + num(v);
+  return {};
+}
+template <Scalar S>
+std::string finite_problem(const std::string& path, const Vec3<S>& v) {
+  if (!v.allFinite()) return path + ": must be finite";
+  return {};
+}
+inline std::string link_index_problem(const std::string& path, int l, int n) {
+  if (l < 0 || l >= n)
+    return path + ": must be a link index from 0 to " + std::to_string(n - 1) + ", got " + std::to_string(l);
+  return {};
+}
+/// a is l or an ancestor of l.
+template <Scalar S>
+bool is_ancestor(const RobotDescriptionTpl<S>& d, int a, int l) {
+  for (; l >= 0; l = d.joints[static_cast<std::size_t>(l)].parent)
+    if (l == a) return true;
+  return false;
+}
+
+/// Link i: its name (non-empty, unique), part, inertial and collision shapes.
+template <Scalar S>
+std::string link_problem(const RobotDescriptionTpl<S>& d, int i) {
+  const auto& L = d.links[static_cast<std::size_t>(i)];
+  const std::string p = at("links", static_cast<std::size_t>(i));
+  if (L.name.empty()) return p + ".name: must not be empty";
+  for (int k = 0; k < i; ++k)
+    if (d.links[static_cast<std::size_t>(k)].name == L.name) return p + ".name: link name given twice, got " + L.name;
+  if (role_of(L.part) == BodyPartRole::environment)
+    return p + ".part: must be a robot body part, got " + std::string(name_of(L.part));
+  if (auto e = positive_problem(p + ".inertial.mass", L.inertial.mass); !e.empty()) return e;
+  if (auto e = finite_problem(p + ".inertial.com", L.inertial.p_LCm); !e.empty()) return e;
+  const Mat3<S>& I = L.inertial.I_Cm;
+  if (!I.allFinite() || (I - I.transpose()).cwiseAbs().maxCoeff() > S(1e-12) * (S(1) + I.cwiseAbs().maxCoeff()))
+    return p + ".inertial.inertia: must be a finite symmetric matrix";
+  if (!(I(0, 0) > 0 && I(1, 1) > 0 && I(2, 2) > 0 && I(0, 0) + I(1, 1) >= I(2, 2) && I(0, 0) + I(2, 2) >= I(1, 1) &&
+        I(1, 1) + I(2, 2) >= I(0, 0)))
+    return p + ".inertial.inertia: must have positive moments obeying the triangle inequality";
+  for (std::size_t s = 0; s < L.spheres.size(); ++s) {
+    const std::string q = at(p + ".collision.spheres", s);
+    if (auto e = finite_problem(q + ".centre", L.spheres[s].p_LC); !e.empty()) return e;
+    if (auto e = positive_problem(q + ".radius", L.spheres[s].radius); !e.empty()) return e;
+  }
+  for (std::size_t s = 0; s < L.capsules.size(); ++s) {
+    const std::string q = at(p + ".collision.capsules", s);
+    if (auto e = finite_problem(q + ".a", L.capsules[s].p_LA); !e.empty()) return e;
+    if (auto e = finite_problem(q + ".b", L.capsules[s].p_LB); !e.empty()) return e;
+    if (auto e = positive_problem(q + ".radius", L.capsules[s].radius); !e.empty()) return e;
+  }
+  return {};
+}
+
+/// Joint i: its name (non-empty, unique), parent, origin, and a revolute joint's axis and limits.
+template <Scalar S>
+std::string joint_problem(const RobotDescriptionTpl<S>& d, int i) {
+  const auto& J = d.joints[static_cast<std::size_t>(i)];
+  const std::string p = at("joints", static_cast<std::size_t>(i));
+  if (J.name.empty()) return p + ".name: must not be empty";
+  for (int k = 0; k < i; ++k)
+    if (d.joints[static_cast<std::size_t>(k)].name == J.name) return p + ".name: joint name given twice, got " + J.name;
+  if (i == 0) {
+    if (J.parent != -1) return p + ".parent: the root's joint must have parent -1, got " + std::to_string(J.parent);
+    if (J.type != JointType::fixed) return p + ".type: the root is fixed in the world";
+  } else if (J.parent < 0 || J.parent >= i) {
+    return p + ".parent: must be a link index from 0 to " + std::to_string(i - 1) + ", got " + std::to_string(J.parent);
+  }
+  if (!J.X_PJ.R.allFinite() || !J.X_PJ.p.allFinite() ||
+      (J.X_PJ.R.transpose() * J.X_PJ.R - Mat3<S>::Identity()).cwiseAbs().maxCoeff() > S(1e-5) ||
+      J.X_PJ.R.determinant() < 0)
+    return p + ".origin: must be a finite rigid transform";
+  if (J.type != JointType::revolute) return {};
+  if (!J.axis.allFinite() || std::abs(J.axis.norm() - S(1)) > S(1e-5))
+    return p + ".axis: must be a unit vector, got norm " + num(J.axis.norm());
+  if (!std::isfinite(J.lower) || !std::isfinite(J.upper) || !(J.lower <= J.upper))
+    return p + ".limit: must have finite lower <= upper, got " + num(J.lower) + " > " + num(J.upper);
+  if (auto e = nonnegative_problem(p + ".limit.effort", J.effort); !e.empty()) return e;
+  return nonnegative_problem(p + ".damping", J.damping);
+}
+
+/// An arm or hand joint: a revolute joint's link, not used by another arm or hand joint (`used`
+/// collects them).
+template <Scalar S>
+std::string chain_joint_problem(const RobotDescriptionTpl<S>& d, const std::string& path, int l,
+                                std::vector<int>& used) {
+  if (auto e = link_index_problem(path, l, static_cast<int>(d.links.size())); !e.empty()) return e;
+  if (d.joints[static_cast<std::size_t>(l)].type != JointType::revolute)
+    return path + ": must be a revolute joint, got fixed joint " + d.joints[static_cast<std::size_t>(l)].name;
+  if (std::find(used.begin(), used.end(), l) != used.end())
+    return path + ": joint used twice by arms and hands, got " + d.joints[static_cast<std::size_t>(l)].name;
+  used.push_back(l);
+  return {};
+}
+
+/// A side's arm: seven joints outboard of each other, the elbow and palm points on the right links.
+template <Scalar S>
+std::string arm_problem(const RobotDescriptionTpl<S>& d, Side s, std::vector<int>& used) {
+  const int n = static_cast<int>(d.links.size());
+  const auto& A = d.arms[index_of(s)];
+  const std::string p = "arms." + std::string(name_of(s));
+  for (std::size_t k = 0; k < arm_joint_count; ++k) {
+    const std::string q = at(p + ".joints", k);
+    if (auto e = chain_joint_problem(d, q, A.joints[k], used); !e.empty()) return e;
+    if (k > 0 && !is_ancestor(d, A.joints[k - 1], A.joints[k]))
+      return q + ": must be outboard of the joint before it, got " +
+             d.joints[static_cast<std::size_t>(A.joints[k])].name;
+  }
+  if (auto e = link_index_problem(p + ".elbow.link", A.elbow.link, n); !e.empty()) return e;
+  if (!is_ancestor(d, A.joints[3], A.elbow.link) || is_ancestor(d, A.joints[4], A.elbow.link))
+    return p + ".elbow.link: must move with the elbow and not with the wrist";
+  if (auto e = link_index_problem(p + ".palm.link", A.palm.link, n); !e.empty()) return e;
+  if (!is_ancestor(d, A.joints[6], A.palm.link)) return p + ".palm.link: must move with the last wrist joint";
+  if (!A.elbow.p_L.allFinite() || !A.palm.p_L.allFinite()) return p + ": points must be finite";
+  return {};
+}
+
+/// A side's hand: its palm on the arm, seventeen joints outboard of the palm, the knuckle point,
+/// and preshapes within the joint limits.
+template <Scalar S>
+std::string hand_problem(const RobotDescriptionTpl<S>& d, Side s, std::vector<int>& used) {
+  const int n = static_cast<int>(d.links.size());
+  const auto& A = d.arms[index_of(s)];
+  const auto& H = d.hands[index_of(s)];
+  const std::string h = "hands." + std::string(name_of(s));
+  if (auto e = link_index_problem(h + ".palm", H.palm, n); !e.empty()) return e;
+  if (!is_ancestor(d, A.joints[6], H.palm)) return h + ".palm: must move with the last wrist joint of its arm";
+  for (std::size_t k = 0; k < hand_joint_count; ++k) {
+    const std::string q = at(h + ".joints", k);
+    if (auto e = chain_joint_problem(d, q, H.joints[k], used); !e.empty()) return e;
+    if (!is_ancestor(d, H.palm, H.joints[k])) return q + ": must be outboard of the palm";
+  }
+  if (auto e = link_index_problem(h + ".knuckle.link", H.knuckle.link, n); !e.empty()) return e;
+  if (!H.knuckle.p_L.allFinite()) return h + ".knuckle.point: must be finite";
+  for (Preshape ps : all_preshapes)
+    for (int c = 0; c < 2; ++c) {
+      const HandVectorTpl<S>& v = c == 0 ? H.preshapes[index_of(ps)].open : H.preshapes[index_of(ps)].closed;
+      for (std::size_t k = 0; k < hand_joint_count; ++k) {
+        const auto& J = d.joints[static_cast<std::size_t>(H.joints[k])];
+        const S x = v[static_cast<Eigen::Index>(k)];
+        if (!std::isfinite(x) || x < J.lower - S(1e-9) || x > J.upper + S(1e-9))
+          return at(h + ".preshapes." + std::string(name_of(ps)) + (c == 0 ? ".open" : ".closed"), k) +
+                 ": must be within the limits of " + J.name + ", got " + num(x) + " rad";
+      }
+    }
+  return {};
+}
+
 /// The first broken invariant of d, as "<path>: <problem>, got <value>"; empty if none.
 template <Scalar S>
 std::string first_robot_problem(const RobotDescriptionTpl<S>& d) {
   const int n = static_cast<int>(d.links.size());
-  auto at = [](std::string_view array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; };
-  auto positive = [](const std::string& path, S v) -> std::string {
-    if (!std::isfinite(v) || !(v > 0)) return path + ": must be a finite number > 0, got " + num(v);
-    return {};
-  };
-  auto nonneg = [](const std::string& path, S v) -> std::string {
-    if (!std::isfinite(v) || v < 0) return path + ": must be a finite number >= 0, got " + num(v);
-    return {};
-  };
-  auto finite3 = [](const std::string& path, const Vec3<S>& v) -> std::string {
-    if (!v.allFinite()) return path + ": must be finite";
-    return {};
-  };
-  auto link_index = [n](const std::string& path, int l) -> std::string {
-    if (l < 0 || l >= n)
-      return path + ": must be a link index from 0 to " + std::to_string(n - 1) + ", got " + std::to_string(l);
-    return {};
-  };
   if (n == 0) return "links: must not be empty";
   if (d.joints.size() != d.links.size())
     return "joints: must have one joint per link, got " + std::to_string(d.joints.size()) + " for " +
            std::to_string(n) + " links";
-  for (int i = 0; i < n; ++i) {
-    const auto& L = d.links[static_cast<std::size_t>(i)];
-    const std::string p = at("links", static_cast<std::size_t>(i));
-    if (L.name.empty()) return p + ".name: must not be empty";
-    for (int k = 0; k < i; ++k)
-      if (d.links[static_cast<std::size_t>(k)].name == L.name) return p + ".name: link name given twice, got " + L.name;
-    if (role_of(L.part) == BodyPartRole::environment)
-      return p + ".part: must be a robot body part, got " + std::string(name_of(L.part));
-    if (auto e = positive(p + ".inertial.mass", L.inertial.mass); !e.empty()) return e;
-    if (auto e = finite3(p + ".inertial.com", L.inertial.p_LCm); !e.empty()) return e;
-    const Mat3<S>& I = L.inertial.I_Cm;
-    if (!I.allFinite() || (I - I.transpose()).cwiseAbs().maxCoeff() > S(1e-12) * (S(1) + I.cwiseAbs().maxCoeff()))
-      return p + ".inertial.inertia: must be a finite symmetric matrix";
-    if (!(I(0, 0) > 0 && I(1, 1) > 0 && I(2, 2) > 0 && I(0, 0) + I(1, 1) >= I(2, 2) && I(0, 0) + I(2, 2) >= I(1, 1) &&
-          I(1, 1) + I(2, 2) >= I(0, 0)))
-      return p + ".inertial.inertia: must have positive moments obeying the triangle inequality";
-    for (std::size_t s = 0; s < L.spheres.size(); ++s) {
-      const std::string q = at(p + ".collision.spheres", s);
-      if (auto e = finite3(q + ".centre", L.spheres[s].p_LC); !e.empty()) return e;
-      if (auto e = positive(q + ".radius", L.spheres[s].radius); !e.empty()) return e;
-    }
-    for (std::size_t s = 0; s < L.capsules.size(); ++s) {
-      const std::string q = at(p + ".collision.capsules", s);
-      if (auto e = finite3(q + ".a", L.capsules[s].p_LA); !e.empty()) return e;
-      if (auto e = finite3(q + ".b", L.capsules[s].p_LB); !e.empty()) return e;
-      if (auto e = positive(q + ".radius", L.capsules[s].radius); !e.empty()) return e;
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    const auto& J = d.joints[static_cast<std::size_t>(i)];
-    const std::string p = at("joints", static_cast<std::size_t>(i));
-    if (J.name.empty()) return p + ".name: must not be empty";
-    for (int k = 0; k < i; ++k)
-      if (d.joints[static_cast<std::size_t>(k)].name == J.name)
-        return p + ".name: joint name given twice, got " + J.name;
-    if (i == 0) {
-      if (J.parent != -1) return p + ".parent: the root's joint must have parent -1, got " + std::to_string(J.parent);
-      if (J.type != JointType::fixed) return p + ".type: the root is fixed in the world";
-    } else if (J.parent < 0 || J.parent >= i) {
-      return p + ".parent: must be a link index from 0 to " + std::to_string(i - 1) + ", got " +
-             std::to_string(J.parent);
-    }
-    if (!J.X_PJ.R.allFinite() || !J.X_PJ.p.allFinite() ||
-        (J.X_PJ.R.transpose() * J.X_PJ.R - Mat3<S>::Identity()).cwiseAbs().maxCoeff() > S(1e-5) ||
-        J.X_PJ.R.determinant() < 0)
-      return p + ".origin: must be a finite rigid transform";
-    if (J.type == JointType::revolute) {
-      if (!J.axis.allFinite() || std::abs(J.axis.norm() - S(1)) > S(1e-5))
-        return p + ".axis: must be a unit vector, got norm " + num(J.axis.norm());
-      if (!std::isfinite(J.lower) || !std::isfinite(J.upper) || !(J.lower <= J.upper))
-        return p + ".limit: must have finite lower <= upper, got " + num(J.lower) + " > " + num(J.upper);
-      if (auto e = nonneg(p + ".limit.effort", J.effort); !e.empty()) return e;
-      if (auto e = nonneg(p + ".damping", J.damping); !e.empty()) return e;
-    }
-  }
-  auto is_ancestor = [&](int a, int l) {  // a is l or an ancestor of l
-    for (; l >= 0; l = d.joints[static_cast<std::size_t>(l)].parent)
-      if (l == a) return true;
-    return false;
-  };
-  auto revolute_joint = [&](const std::string& path, int l) -> std::string {
-    if (auto e = link_index(path, l); !e.empty()) return e;
-    if (d.joints[static_cast<std::size_t>(l)].type != JointType::revolute)
-      return path + ": must be a revolute joint, got fixed joint " + d.joints[static_cast<std::size_t>(l)].name;
-    return {};
-  };
+  for (int i = 0; i < n; ++i)
+    if (auto e = link_problem(d, i); !e.empty()) return e;
+  for (int i = 0; i < n; ++i)
+    if (auto e = joint_problem(d, i); !e.empty()) return e;
   std::vector<int> used;
-  auto once = [&](const std::string& path, int l) -> std::string {
-    if (std::find(used.begin(), used.end(), l) != used.end())
-      return path + ": joint used twice by arms and hands, got " + d.joints[static_cast<std::size_t>(l)].name;
-    used.push_back(l);
-    return {};
-  };
   for (Side s : both_sides) {
-    const auto& A = d.arms[index_of(s)];
-    const std::string p = "arms." + std::string(name_of(s));
-    for (std::size_t k = 0; k < arm_joint_count; ++k) {
-      const std::string q = at(p + ".joints", k);
-      if (auto e = revolute_joint(q, A.joints[k]); !e.empty()) return e;
-      if (auto e = once(q, A.joints[k]); !e.empty()) return e;
-      if (k > 0 && !is_ancestor(A.joints[k - 1], A.joints[k]))
-        return q + ": must be outboard of the joint before it, got " +
-               d.joints[static_cast<std::size_t>(A.joints[k])].name;
-    }
-    if (auto e = link_index(p + ".elbow.link", A.elbow.link); !e.empty()) return e;
-    if (!is_ancestor(A.joints[3], A.elbow.link) || is_ancestor(A.joints[4], A.elbow.link))
-      return p + ".elbow.link: must move with the elbow and not with the wrist";
-    if (auto e = link_index(p + ".palm.link", A.palm.link); !e.empty()) return e;
-    if (!is_ancestor(A.joints[6], A.palm.link)) return p + ".palm.link: must move with the last wrist joint";
-    if (!A.elbow.p_L.allFinite() || !A.palm.p_L.allFinite()) return p + ": points must be finite";
-
-    const auto& H = d.hands[index_of(s)];
-    const std::string h = "hands." + std::string(name_of(s));
-    if (auto e = link_index(h + ".palm", H.palm); !e.empty()) return e;
-    if (!is_ancestor(A.joints[6], H.palm)) return h + ".palm: must move with the last wrist joint of its arm";
-    for (std::size_t k = 0; k < hand_joint_count; ++k) {
-      const std::string q = at(h + ".joints", k);
-      if (auto e = revolute_joint(q, H.joints[k]); !e.empty()) return e;
-      if (auto e = once(q, H.joints[k]); !e.empty()) return e;
-      if (!is_ancestor(H.palm, H.joints[k])) return q + ": must be outboard of the palm";
-    }
-    if (auto e = link_index(h + ".knuckle.link", H.knuckle.link); !e.empty()) return e;
-    if (!H.knuckle.p_L.allFinite()) return h + ".knuckle.point: must be finite";
-    for (Preshape ps : all_preshapes) {
-      const auto& P = H.preshapes[index_of(ps)];
-      for (int c = 0; c < 2; ++c) {
-        const HandVectorTpl<S>& v = c == 0 ? P.open : P.closed;
-        for (std::size_t k = 0; k < hand_joint_count; ++k) {
-          const auto& J = d.joints[static_cast<std::size_t>(H.joints[k])];
-          const S x = v[static_cast<Eigen::Index>(k)];
-          if (!std::isfinite(x) || x < J.lower - S(1e-9) || x > J.upper + S(1e-9))
-            return at(h + ".preshapes." + std::string(name_of(ps)) + (c == 0 ? ".open" : ".closed"), k) +
-                   ": must be within the limits of " + J.name + ", got " + num(x) + " rad";
-        }
-      }
-    }
+    if (auto e = arm_problem(d, s, used); !e.empty()) return e;
+    if (auto e = hand_problem(d, s, used); !e.empty()) return e;
   }
   for (std::size_t k = 0; k < robot_body_part_count; ++k) {
     const BodyPart part = all_body_parts[k];
     const std::string p = "part_links." + std::string(name_of(part));
-    if (auto e = link_index(p, d.part_links[k]); !e.empty()) return e;
+    if (auto e = link_index_problem(p, d.part_links[k], n); !e.empty()) return e;
     if (d.links[static_cast<std::size_t>(d.part_links[k])].part != part)
       return p + ": must be a link tagged " + std::string(name_of(part)) + ", got " +
              d.links[static_cast<std::size_t>(d.part_links[k])].name;

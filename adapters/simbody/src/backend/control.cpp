@@ -125,17 +125,13 @@ bool HandController::needs_forces() const {
   return std::find(phases_.begin(), phases_.end(), FingerPhase::pressing) != phases_.end();
 }
 
-bool HandController::update(const HandInputs& in, std::vector<JointServo>& servos) {
-  if (!grasping_) return false;
-  bool jumped = false;
-  const std::vector<double>& q = *in.q;
-  auto touches = [&](int e) { return (*in.link_touches)[spec_.links[e]] != 0; };
-  auto hold_here = [&](int e) {  // the joint stops where it is
-    const int j = joint_of_entry_[e];
-    servos[j].target.hold(q[j], in.t);
-    modes_[e] = JointMode::held;
-    jumped = true;
-  };
+void HandController::hold_here(int e, const HandInputs& in, std::vector<JointServo>& servos) {
+  const int j = joint_of_entry_[e];  // the joint stops where it is
+  servos[j].target.hold((*in.q)[j], in.t);
+  modes_[e] = JointMode::held;
+}
+
+void HandController::mark_done(const HandInputs& in, const std::vector<JointServo>& servos) {
   // joints that reached the closed angles are done: the target there and the joint within
   // kDoneTolerance of it (a soft servo lags its target, and a joint still on its way may yet
   // touch), or the target there for kDoneWait (the joint is blocked short of it)
@@ -146,56 +142,78 @@ bool HandController::update(const HandInputs& in, std::vector<JointServo>& servo
     const JointTarget& target = servos[j].target;
     if (target.at(in.t) != target.goal) continue;
     if (goal_time_[e] < 0) goal_time_[e] = in.t;
-    if (std::abs(q[j] - servos[j].target_at(in.t)) < kDoneTolerance || in.t - goal_time_[e] >= kDoneWait)
+    if (std::abs((*in.q)[j] - servos[j].target_at(in.t)) < kDoneTolerance || in.t - goal_time_[e] >= kDoneWait)
       modes_[e] = JointMode::done;
   }
+}
+
+bool HandController::stop_joints_in_no_finger(const HandInputs& in, std::vector<JointServo>& servos) {
   // hand joints in no finger (the thumb's base joints, whose links have no spheres) stop when
   // their link or a link distal to them touches
+  bool jumped = false;
   for (std::size_t e = 0; e < modes_.size(); ++e) {
     if (finger_of_entry_[e] >= 0 || modes_[e] != JointMode::curling) continue;
     const auto& distal = distal_links_[e];
-    if (std::any_of(distal.begin(), distal.end(), [&](int link) { return (*in.link_touches)[link] != 0; }))
-      hold_here(static_cast<int>(e));
+    if (std::any_of(distal.begin(), distal.end(), [&](int link) { return (*in.link_touches)[link] != 0; })) {
+      hold_here(static_cast<int>(e), in, servos);
+      jumped = true;
+    }
   }
+  return jumped;
+}
 
+bool HandController::curl_finger(int f, const HandInputs& in, std::vector<JointServo>& servos) {
+  const std::vector<int>& es = finger_entries_[f];
+  const int n = static_cast<int>(es.size());
+  auto touches = [&](int e) { return (*in.link_touches)[spec_.links[e]] != 0; };
+  if (touches(es[n - 1])) {
+    // the tip touched: the shape is set (every joint but the base fixed), the base presses
+    for (int k = 0; k < n; ++k) hold_here(es[k], in, servos);
+    modes_[es[0]] = JointMode::force;
+    phases_[f] = FingerPhase::pressing;
+    return true;
+  }
+  // a touching link stops, and so do the joints proximal to it; the rest curl on
+  bool jumped = false;
+  for (int k = n - 2; k >= 0; --k) {
+    if (!touches(es[k])) continue;
+    for (int k2 = 0; k2 <= k; ++k2)
+      if (modes_[es[k2]] == JointMode::curling) {
+        hold_here(es[k2], in, servos);
+        jumped = true;
+      }
+    break;
+  }
+  const bool moving = std::any_of(es.begin(), es.end(), [&](int e) { return modes_[e] == JointMode::curling; });
+  if (!moving) phases_[f] = FingerPhase::closed;
+  return jumped;
+}
+
+void HandController::regulate_grip(int f, const HandInputs& in, std::vector<JointServo>& servos) const {
+  // a proportional controller on the grip force sets the base joint's target speed; the target
+  // stays continuous, so this needs no restart
+  JointServo& base = servos[joint_of_entry_[finger_entries_[f][0]]];
+  const double rate =
+      std::clamp(spec_.force_gain * (force_target_ - finger_forces_[f]), -spec_.close_rate, spec_.close_rate);
+  const double now = base.target.at(in.t_targets);
+  base.target.base = now;
+  base.target.t0 = in.t_targets;
+  base.target.rate = rate;
+  base.target.goal = rate > 0 ? (base.limited ? base.q_max : now + 10) : (base.limited ? base.q_min : now - 10);
+}
+
+bool HandController::update(const HandInputs& in, std::vector<JointServo>& servos) {
+  if (!grasping_) return false;
+  mark_done(in, servos);
+  bool jumped = stop_joints_in_no_finger(in, servos);
   for (int f = 0; f < static_cast<int>(finger_entries_.size()); ++f) {
-    const std::vector<int>& es = finger_entries_[f];
-    const int n = static_cast<int>(es.size());
     if (in.link_forces) {
       double force = 0;
-      for (int e : es) force += (*in.link_forces)[spec_.links[e]];
+      for (int e : finger_entries_[f]) force += (*in.link_forces)[spec_.links[e]];
       finger_forces_[f] = force;
     }
-    if (phases_[f] == FingerPhase::curling) {
-      if (touches(es[n - 1])) {
-        // the tip touched: the shape is set (every joint but the base fixed), the base presses
-        for (int k = 0; k < n; ++k) hold_here(es[k]);
-        modes_[es[0]] = JointMode::force;
-        phases_[f] = FingerPhase::pressing;
-      } else {
-        // a touching link stops, and so do the joints proximal to it; the rest curl on
-        for (int k = n - 2; k >= 0; --k) {
-          if (!touches(es[k])) continue;
-          for (int k2 = 0; k2 <= k; ++k2)
-            if (modes_[es[k2]] == JointMode::curling) hold_here(es[k2]);
-          break;
-        }
-        const bool moving = std::any_of(es.begin(), es.end(), [&](int e) { return modes_[e] == JointMode::curling; });
-        if (!moving) phases_[f] = FingerPhase::closed;
-      }
-    }
-    if (phases_[f] == FingerPhase::pressing && in.link_forces) {
-      // a proportional controller on the grip force sets the base joint's target speed; the target
-      // stays continuous, so this needs no restart
-      JointServo& base = servos[joint_of_entry_[es[0]]];
-      const double rate =
-          std::clamp(spec_.force_gain * (force_target_ - finger_forces_[f]), -spec_.close_rate, spec_.close_rate);
-      const double now = base.target.at(in.t_targets);
-      base.target.base = now;
-      base.target.t0 = in.t_targets;
-      base.target.rate = rate;
-      base.target.goal = rate > 0 ? (base.limited ? base.q_max : now + 10) : (base.limited ? base.q_min : now - 10);
-    }
+    if (phases_[f] == FingerPhase::curling && curl_finger(f, in, servos)) jumped = true;
+    if (phases_[f] == FingerPhase::pressing && in.link_forces) regulate_grip(f, in, servos);
   }
   return jumped;
 }

@@ -88,6 +88,12 @@ class HandController {
   enum class JointMode { idle, curling, held, force, done };
   /// The spec entry of a finger's k-th joint.
   [[nodiscard]] int entry(int finger, int k) const { return finger_entries_[finger][k]; }
+  /// The parts of update(): each returns whether a target jumped.
+  void hold_here(int e, const HandInputs& in, std::vector<JointServo>& servos);
+  void mark_done(const HandInputs& in, const std::vector<JointServo>& servos);
+  bool stop_joints_in_no_finger(const HandInputs& in, std::vector<JointServo>& servos);
+  bool curl_finger(int f, const HandInputs& in, std::vector<JointServo>& servos);
+  void regulate_grip(int f, const HandInputs& in, std::vector<JointServo>& servos) const;
 
   HandSpec spec_;
   std::vector<int> joint_of_entry_;

@@ -166,6 +166,13 @@ struct Viewer::Impl {
     for (pid_t p : child_pids())
       if (before.count(p) == 0) gui = p;
 
+    configure();
+    add_scene();
+    watchdog = std::thread([this] { watch(); });
+  }
+
+  /// The window's settings, the camera, the input listener and the overlay.
+  void configure() {
     try {
       viz->setMode(Visualizer::Sampling);
       viz->setDesiredFrameRate(settings.frame_rate > 0 ? settings.frame_rate : 30);
@@ -185,8 +192,10 @@ struct Viewer::Impl {
     viz->addInputListener(silo);
     overlay = new Overlay;
     viz->addDecorationGenerator(overlay);
+  }
 
-    // the table top (a slab under z = 0 in front of the robot), the robot's spheres, the object, the fixtures
+  /// The table top (a slab under z = 0 in front of the robot), the robot's spheres, the object, the fixtures.
+  void add_scene() {
     viz->addDecoration(scene.table_body, Transform(Vec3(0, 0.45, -0.01)),
                        DecorativeBrick(Vec3(0.8, 0.45, 0.01)).setColor(Vec3(0.78, 0.68, 0.52)));
     for (std::size_t i = 0; i < scene.links.size(); ++i) {
@@ -200,8 +209,6 @@ struct Viewer::Impl {
     if (scene.has_object) add_primitives(*viz, scene.object_body, *scene.object, color(settings.object_color));
     for (std::size_t f = 0; f < scene.fixtures.size(); ++f)
       add_primitives(*viz, scene.fixtures[f], scene.settings->fixtures[f].shape, Vec3(0.5, 0.5, 0.5));
-
-    watchdog = std::thread([this] { watch(); });
   }
 
   ~Impl() {

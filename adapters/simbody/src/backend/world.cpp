@@ -657,6 +657,71 @@ struct SimulationBackend::Impl {
     return Transform();
   }
 
+  /// The kind of a mesh contact between the owners of its two surfaces, and which plays the
+  /// object's role ("first"): the object, else the lower-numbered link, else a link.
+  static bool first_is_surface1(const SurfaceOwner& o1, const SurfaceOwner& o2, ContactKind& kind) {
+    auto is = [](const SurfaceOwner& o, Owner w) { return o.owner == w; };
+    if (is(o1, Owner::object) || is(o2, Owner::object)) {
+      const bool first_is_1 = is(o1, Owner::object);
+      const SurfaceOwner& other = first_is_1 ? o2 : o1;
+      kind = other.owner == Owner::table  ? ContactKind::object_table
+             : other.owner == Owner::link ? ContactKind::object_link
+                                          : ContactKind::object_fixture;
+      return first_is_1;
+    }
+    if (is(o1, Owner::link) && is(o2, Owner::link)) {
+      kind = ContactKind::link_link;
+      return o1.index < o2.index;
+    }
+    if (is(o1, Owner::link) || is(o2, Owner::link)) {
+      const bool first_is_1 = is(o1, Owner::link);
+      kind = (first_is_1 ? o2 : o1).owner == Owner::fixture ? ContactKind::link_fixture : ContactKind::other;
+      return first_is_1;
+    }
+    kind = ContactKind::other;
+    return true;
+  }
+
+  /// A patch's normal from surface 1 into surface 2 (its elements' normals weighted by their
+  /// normal forces, else the first element's, else the resultant's direction) and its deepest
+  /// deformation; false when it has none of these.
+  static bool patch_normal(const ContactPatch& patch, const Vec3& F2, Vec3& n12, double& depth) {
+    n12 = Vec3(0);
+    depth = 0;
+    for (int d = 0; d < patch.getNumDetails(); ++d) {
+      const ContactDetail& e = patch.getContactDetail(d);
+      const Vec3 n = e.getContactNormal();
+      n12 += std::max(0.0, static_cast<double>(dot(e.getForceOnSurface2(), n))) * n;
+      depth = std::max(depth, static_cast<double>(e.getDeformation()));
+    }
+    if (n12.norm() > 0) return true;
+    if (patch.getNumDetails() > 0)
+      n12 = patch.getContactDetail(0).getContactNormal().asVec3();
+    else if (F2.norm() > 0)
+      n12 = F2;
+    else
+      return false;
+    return true;
+  }
+
+  /// The record's links, primitive, fixture and body part from its two owners.
+  void name_owners(const SurfaceOwner& first, const SurfaceOwner& part, ContactRecord& r) const {
+    if (first.owner == Owner::object) r.primitive = first.sub;
+    if (r.kind == ContactKind::link_link) {
+      r.link2 = first.index;
+      r.primitive = first.sub;
+    }
+    if (part.owner == Owner::link) {
+      r.link = part.index;
+      r.sphere = part.sub;
+    } else if (first.owner == Owner::link && r.kind != ContactKind::link_link) {
+      r.link = first.index;  // link_fixture: the link is "first"
+      r.sphere = first.sub;
+    }
+    if (part.owner == Owner::fixture) r.fixture = part.index;
+    if (r.link >= 0) r.body_part = robot.links[r.link].body_part;
+  }
+
   std::vector<ContactRecord> read_contacts() const {
     const State& s = realized(Stage::Velocity);
     if (analytic) return analytic->records(s);
@@ -666,27 +731,8 @@ struct SimulationBackend::Impl {
       const Contact& ct = snap.getContact(c);
       const SurfaceOwner o1 = owners[ct.getSurface1()];
       const SurfaceOwner o2 = owners[ct.getSurface2()];
-      // "first" plays the object's role: the object, else the lower-numbered link, else a link
-      bool first_is_1;
       ContactRecord r;
-      auto is = [](const SurfaceOwner& o, Owner w) { return o.owner == w; };
-      if (is(o1, Owner::object) || is(o2, Owner::object)) {
-        first_is_1 = is(o1, Owner::object);
-        const SurfaceOwner& other = first_is_1 ? o2 : o1;
-        r.kind = other.owner == Owner::table  ? ContactKind::object_table
-                 : other.owner == Owner::link ? ContactKind::object_link
-                                              : ContactKind::object_fixture;
-      } else if (is(o1, Owner::link) && is(o2, Owner::link)) {
-        first_is_1 = o1.index < o2.index;
-        r.kind = ContactKind::link_link;
-      } else if (is(o1, Owner::link) || is(o2, Owner::link)) {
-        first_is_1 = is(o1, Owner::link);
-        const SurfaceOwner& other = first_is_1 ? o2 : o1;
-        r.kind = other.owner == Owner::fixture ? ContactKind::link_fixture : ContactKind::other;
-      } else {
-        first_is_1 = true;
-        r.kind = ContactKind::other;
-      }
+      const bool first_is_1 = first_is_surface1(o1, o2, r.kind);
       const SurfaceOwner& first = first_is_1 ? o1 : o2;
       const SurfaceOwner& part = first_is_1 ? o2 : o1;
 
@@ -694,51 +740,21 @@ struct SimulationBackend::Impl {
       if (!contact.calcContactPatchDetailsById(s, ct.getContactId(), patch)) continue;
       const ContactForce& resultant = patch.getContactForce();
       const Vec3 F2 = resultant.getForceOnSurface2()[1];
-      // normal from surface 1 into surface 2, weighted by each element's normal force
-      Vec3 n12(0);
+      Vec3 n12;
       double depth = 0;
-      for (int d = 0; d < patch.getNumDetails(); ++d) {
-        const ContactDetail& e = patch.getContactDetail(d);
-        const Vec3 n = e.getContactNormal();
-        n12 += std::max(0.0, static_cast<double>(dot(e.getForceOnSurface2(), n))) * n;
-        depth = std::max(depth, static_cast<double>(e.getDeformation()));
-      }
-      if (n12.norm() == 0) {
-        if (patch.getNumDetails() > 0)
-          n12 = patch.getContactDetail(0).getContactNormal().asVec3();
-        else if (F2.norm() > 0)
-          n12 = F2;
-        else
-          continue;
-      }
+      if (!patch_normal(patch, F2, n12, depth)) continue;
       const UnitVec3 n_first(first_is_1 ? n12 : Vec3(-n12));  // out of the first body toward the part
       const Vec3 f_first = first_is_1 ? Vec3(-F2) : F2;
       const Vec3 p_W = resultant.getContactPoint();
-
       r.p_W = from_simtk(p_W);
       r.n_W = from_simtk(Vec3(n_first));
       r.depth = depth;
       r.f_W = from_simtk(f_first);
       r.force = f_first.norm();
       // undeformed surfaces overlap by `depth` along the normal, centred on the contact point
-      const Vec3 p_first_W = p_W + 0.5 * depth * n_first;
-      const Vec3 p_part_W = p_W - 0.5 * depth * n_first;
-      r.p_O = from_simtk(part_frame(first, s).shiftBaseStationToFrame(p_first_W));
-      r.p_P = from_simtk(part_frame(part, s).shiftBaseStationToFrame(p_part_W));
-      if (first.owner == Owner::object) r.primitive = first.sub;
-      if (r.kind == ContactKind::link_link) {
-        r.link2 = first.index;
-        r.primitive = first.sub;
-      }
-      if (part.owner == Owner::link) {
-        r.link = part.index;
-        r.sphere = part.sub;
-      } else if (first.owner == Owner::link && r.kind != ContactKind::link_link) {
-        r.link = first.index;  // link_fixture: the link is "first"
-        r.sphere = first.sub;
-      }
-      if (part.owner == Owner::fixture) r.fixture = part.index;
-      if (r.link >= 0) r.body_part = robot.links[r.link].body_part;
+      r.p_O = from_simtk(part_frame(first, s).shiftBaseStationToFrame(p_W + 0.5 * depth * n_first));
+      r.p_P = from_simtk(part_frame(part, s).shiftBaseStationToFrame(p_W - 0.5 * depth * n_first));
+      name_owners(first, part, r);
       out.push_back(r);
     }
     return out;
