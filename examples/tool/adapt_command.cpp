@@ -254,10 +254,11 @@ void print_leave_one_out(const std::vector<LabelledObject>& objects, const std::
                          const QualityCoefficients& start, const AnnealingOptions& an) {
   const LeaveOneOut l = leave_one_out(std::span<const LabelledObject>(objects), start, an);
   std::cout << "leave-one-out (learned on " << objects.size() - 1 << ", the left-out object ranked): best candidate "
-            << "acceptable or optimal for " << l.acceptable << " of " << objects.size() << ", optimal for "
-            << l.optimal << "\n";
+            << "acceptable or optimal for " << l.acceptable << " of " << objects.size() << ", optimal for " << l.optimal
+            << "\n";
   for (std::size_t i = 0; i < objects.size(); ++i)
-    if (l.best[i] == CandidateLabel::unacceptable) std::cout << "  unacceptable best when left out: " << names[i] << "\n";
+    if (l.best[i] == CandidateLabel::unacceptable)
+      std::cout << "  unacceptable best when left out: " << names[i] << "\n";
 }
 
 int run_learn(const LearnCommandOptions& opt) {

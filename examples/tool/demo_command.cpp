@@ -157,8 +157,8 @@ SequenceProvenance record_provenance(const RecordArgs& a, const std::string& rob
   p.robot = fs::path(robot_file).filename().string();
   p.settings = "contact " + a.contact + (a.contact == "mesh" ? ", mesh edge " + num(a.mesh_edge) + " m" : "") +
                ", sample period " + num(ro.sample_period) + " s, merge window " + num(ro.reduction.merge_window) +
-               " s, bump window " + num(ro.reduction.bump_window) + " s, loss window " +
-               num(ro.reduction.loss_window) + " s";
+               " s, bump window " + num(ro.reduction.bump_window) + " s, loss window " + num(ro.reduction.loss_window) +
+               " s";
   return p;
 }
 

@@ -90,13 +90,14 @@ TEST_CASE("read_stream: each bad input names the file the field and the value") 
         "s.json: samples[1].right.palm: must be within 5 m of the world origin, got [14,0.305,0.0955]");
   CHECK(stream_error(edited("\"end_time\": 4.5", "\"end_time\": 1.0")) ==
         "s.json: end_time: must be from the last sample's t (1.3 s) to 600 s, got 1.0");
-  CHECK(stream_error(edited("\"right\": {\"grasp\"", "\"rigth\": {\"grasp\"")).find(
-            "samples[2].rigth: unknown key for a sample") != std::string::npos);
+  CHECK(stream_error(edited("\"right\": {\"grasp\"", "\"rigth\": {\"grasp\""))
+            .find("samples[2].rigth: unknown key for a sample") != std::string::npos);
   CHECK(stream_error(edited("\"palm_rpy_deg\"", "\"palm_rpy\"")).find("samples[0].right.palm_rpy: unknown key") !=
         std::string::npos);
   CHECK(stream_error(R"({"format": "wbgrasp-demonstration-stream", "version": 1, "name": "x", "samples": []})") ==
         "s.json: samples: must be a non-empty array of samples, got []");
-  CHECK(stream_error(edited("{\"t\": 1.0,", "{\"t\": 700,")) == "s.json: samples[1].t: must be from 0 to 600 s, got 700");
+  CHECK(stream_error(edited("{\"t\": 1.0,", "{\"t\": 700,")) ==
+        "s.json: samples[1].t: must be from 0 to 600 s, got 700");
   CHECK(stream_error("{").find("s.json") == 0);
 }
 
@@ -196,8 +197,8 @@ TEST_CASE("read_sequence: each bad input names the file the field and the value"
         "seq.json: keyframes[0].kind: must be \"start\" (the first keyframe is the start state), got \"contact\"");
   CHECK(error("\"kind\": \"end\"", "\"kind\": \"finish\"") ==
         "seq.json: keyframes[2].kind: must be \"start\", \"contact\", \"end\" or \"table_depart\", got \"finish\"");
-  CHECK(error("\"part\": \"right_hand\"", "\"part\": \"right_paw\"").find(
-            "seq.json: keyframes[1].events[0].part: must be a body part name") == 0);
+  CHECK(error("\"part\": \"right_hand\"", "\"part\": \"right_paw\"")
+            .find("seq.json: keyframes[1].events[0].part: must be a body part name") == 0);
   CHECK(error("\"R\": [[", "\"R\": [[2, 0, 0], [").find("object_pose.R: must be a 3x3 rotation matrix") !=
         std::string::npos);
   CHECK(error("\"name\": \"jar\"", "\"name\": 7").find("seq.json: object.name: must be a string") == 0);
@@ -205,8 +206,8 @@ TEST_CASE("read_sequence: each bad input names the file the field and the value"
 
 TEST_CASE("read_sequence: the provenance reads back, is optional, and refuses unknown keys and non-strings") {
   GraspSequence a = small_sequence();
-  a.provenance = SequenceProvenance{"wbgrasp 0.1.0 demo record", "3-palm-top.stream.json", "jar.json",
-                                    "humanoid.json", "contact analytic, merge window 0.05 s"};
+  a.provenance = SequenceProvenance{"wbgrasp 0.1.0 demo record", "3-palm-top.stream.json", "jar.json", "humanoid.json",
+                                    "contact analytic, merge window 0.05 s"};
   const std::string text = io::format_sequence(a).value();
   CHECK(text.find("\"provenance\": {\"tool\": \"wbgrasp 0.1.0 demo record\"") != std::string::npos);
   const io::Result<GraspSequence> b = io::parse_sequence(text, "seq.json");

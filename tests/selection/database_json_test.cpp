@@ -162,9 +162,10 @@ TEST_CASE("database file: bad manifests are refused with the file, the JSON path
                  R"(", ")" + t1 + R"(x"]})") ==
         "db.json: templates[1]: " + t1 + "x: cannot read: No such file or directory");
   CHECK(error_of(R"({"format": "wbgrasp-template-database", "version": 1, "name": "t", "templates": [")" + cork +
-                 R"("]})") == "db.json: templates[0]: " + cork +
-                                  ": primitives: unknown key (allowed: format, version, name, template, robot, provenance, "
-                                  "object, keyframes)");
+                 R"("]})") ==
+        "db.json: templates[0]: " + cork +
+            ": primitives: unknown key (allowed: format, version, name, template, robot, provenance, "
+            "object, keyframes)");
   CHECK(error_of("{\"format\": ") ==
         "db.json: invalid JSON at line 1, column 12: syntax error while parsing value - "
         "unexpected end of input; expected '[', '{', or a literal");

@@ -292,7 +292,8 @@ template <Scalar S>
       if (j != k) rest.push_back(objects[j]);
     const AnnealingResultTpl<S> r = learn_coefficients(std::span<const LabelledObjectTpl<S>>(rest), start, opt);
     const std::span<const LabelledObjectTpl<S>> one(&objects[k], 1);
-    const CandidateLabel label = objects_with_best_at_least(one, r.coefficients, CandidateLabel::optimal) == 1 ? CandidateLabel::optimal
+    const CandidateLabel label = objects_with_best_at_least(one, r.coefficients, CandidateLabel::optimal) == 1
+                                     ? CandidateLabel::optimal
                                  : objects_with_best_at_least(one, r.coefficients, CandidateLabel::acceptable) == 1
                                      ? CandidateLabel::acceptable
                                      : CandidateLabel::unacceptable;

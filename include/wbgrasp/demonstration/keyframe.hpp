@@ -22,9 +22,9 @@
 #include <string_view>
 #include <vector>
 
+#include "wbgrasp/concepts/body_part.hpp"
 #include "wbgrasp/concepts/world.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
-#include "wbgrasp/concepts/body_part.hpp"
 
 namespace wbgrasp {
 
@@ -119,10 +119,10 @@ struct SequenceProvenance {
 
 struct GraspSequence {
   std::string name;
-  std::optional<int> template_id;   ///< the template grasp (5.3) it demonstrates, if any
-  std::string robot;                ///< the robot model's name
-  ObjectModel object;               ///< the object, as placed at the start
-  std::vector<Keyframe> keyframes;  ///< start first, end last
+  std::optional<int> template_id;                ///< the template grasp (5.3) it demonstrates, if any
+  std::string robot;                             ///< the robot model's name
+  ObjectModel object;                            ///< the object, as placed at the start
+  std::vector<Keyframe> keyframes;               ///< start first, end last
   std::optional<SequenceProvenance> provenance;  ///< who wrote it from what, if known
 };
 

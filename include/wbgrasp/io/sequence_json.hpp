@@ -22,9 +22,9 @@
 // SI units; rotations as 3x3 row-major matrices (they read back bit for bit; a rotation that is
 // not orthonormal to 1e-6 is an error). Kinds: start, contact, end, table_depart. Part names as in
 // robot/body_part.hpp. "provenance" (optional, five strings, each optional) says who wrote the
-// file from what (SequenceProvenance); no stage reads it. The first keyframe must be the start and the last the end. Unknown keys
-// and keys given twice are errors; messages name the file, the JSON path and the bad value.
-// Writing is deterministic and atomic.
+// file from what (SequenceProvenance); no stage reads it. The first keyframe must be the start and the last the end.
+// Unknown keys and keys given twice are errors; messages name the file, the JSON path and the bad value. Writing is
+// deterministic and atomic.
 #pragma once
 
 #include <cmath>

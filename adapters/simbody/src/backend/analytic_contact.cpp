@@ -2,7 +2,6 @@
 #include "analytic_contact.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <utility>
 
@@ -319,18 +318,6 @@ void AnalyticContact::for_each_touch(const State& s, double min_depth, Sink&& si
   object_against_fixtures(s, min_depth, sink);
 }
 
-Vec3 AnalyticContact::kept_stretch(const Vec3& stretch, double k_t, double limit, double scale) const {
-  static const double env = std::getenv("WBGRASP_ANCHOR_SLACK") ? std::atof(std::getenv("WBGRASP_ANCHOR_SLACK")) : 1e9;
-  const double slack = env < 1e8 ? env : settings_.anchor_slack;
-  if (slack < 0) return scale * stretch;  // EXPERIMENT: the old rule (the capped stretch)
-  // the spring alone may ask for up to a + slack b (a the linear part, b the tanh part of the
-  // limit): below that the stretch is kept whole, beyond it cut back to it
-  const double a = settings_.stick_fraction * limit, b = limit - a;
-  const double most = (a + slack * b) / k_t;
-  const double len = stretch.norm();
-  return len > most && len > 0 ? stretch * (most / len) : stretch;
-}
-
 bool AnalyticContact::force_of(const State& s, const Touch& t, const Anchors& old, Vec3& F_A, Anchor& next) const {
   F_A = Vec3(0);
   const Transform& X_A = t.A->getBodyTransform(s);
@@ -368,7 +355,7 @@ bool AnalyticContact::force_of(const State& s, const Touch& t, const Anchors& ol
   F_A = -f_n * t.n + F_t;
   next.key = t.key;
   next.a_A = ~X_A * p;
-  next.a_B = ~X_B * (p - kept_stretch(stretch, k_t, limit, scale));
+  next.a_B = ~X_B * (p - scale * stretch);
   return true;
 }
 

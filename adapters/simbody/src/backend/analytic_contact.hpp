@@ -88,7 +88,6 @@ class AnalyticContact : public SimTK::Force::Custom::Implementation {
   template <class Sink>
   void object_against_fixtures(const SimTK::State& s, double min_depth, Sink& sink) const;
   /// The force on body A at the touch's point and the anchor to keep (false: none).
-  SimTK::Vec3 kept_stretch(const SimTK::Vec3& stretch, double k_t, double limit, double scale) const;
   bool force_of(const SimTK::State& s, const Touch& t, const Anchors& old, SimTK::Vec3& F_A, Anchor& next) const;
 
   const SimTK::GeneralForceSubsystem& forces_;

@@ -158,7 +158,6 @@ struct AnalyticContactSettings {
   /// loaded contacts began to slide (palm-top replay: 72,000 evaluations with the hard cap, 47,000
   /// with 0.8). Below the fraction the anchor keeps the whole stretch: no creep.
   double stick_fraction = 0.8;
-  double anchor_slack = -1;  ///< EXPERIMENT
   double rim_bump = 3e-5;  ///< m: a cylinder's rim polygon departs from the circle by at most this
   /// m: surfaces this close count as touching in the contact records and events (with zero force),
   /// so that an object placed on the table touches it from the start.
