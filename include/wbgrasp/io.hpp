@@ -1,6 +1,6 @@
 // wbgrasp: the io module: JSON file formats (objects, robots, demonstration streams, grasp
 // sequences, template databases, quality coefficients and labels; results as the stages land),
-// errors as values, atomic writes.
+// robots from URDF with a sidecar (and the small XML reader it uses), errors as values, atomic writes.
 #pragma once
 
 #include "wbgrasp/io/adaptation_json.hpp"
@@ -11,5 +11,7 @@
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/result.hpp"
 #include "wbgrasp/io/robot_json.hpp"
+#include "wbgrasp/io/robot_urdf.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/io/stream_json.hpp"
+#include "wbgrasp/io/xml.hpp"

@@ -1,8 +1,9 @@
 // wbgrasp: the robot file (thesis 3.2): a RobotModel as JSON.
 //
-// The body of the file mirrors URDF, so that a URDF loader can fill the same RobotDescription
-// later (links with inertial and collision, joints with parent, child, origin, axis, limit and
-// dynamics); what URDF cannot say sits in the "wbgrasp" sidecar object:
+// The body of the file mirrors URDF (links with inertial and collision, joints with parent, child,
+// origin, axis, limit and dynamics), and io/robot_urdf.hpp fills the same RobotDescription from a
+// URDF file, reusing this reader's pieces; what URDF cannot say sits in the "wbgrasp" object (a
+// URDF robot's sidecar holds the same keys):
 //
 //   { "format": "wbgrasp-robot", "version": 1, "name": "humanoid", "description": "...",
 //     "root": {"link": "torso", "origin": {"xyz": [0, -0.2, 0.34], "rpy_deg": [0, 0, 0]}},
@@ -114,125 +115,29 @@ struct RobotReader {
     return {link_named(f.required("link")), read_vec3(f.required("point"))};
   }
 
-  static LinkTpl<double> read_link(const JsonField& f) {
-    f.expect_object({"name", "part", "inertial", "collision"}, "a link");
-    LinkTpl<double> L;
-    L.name = f.required("name").string();
-    if (L.name.empty()) f.required("name").fail_expected("a non-empty string");
-    const JsonField part = f.required("part");
+  /// A link's body part: a body-part name other than table and floor.
+  static BodyPart read_part(const JsonField& part) {
     const auto p = body_part_from_name(part.string());
     if (!p || role_of(*p) == BodyPartRole::environment) part.fail_expected("a robot body part name (e.g. \"torso\")");
-    L.part = *p;
-    const JsonField in = f.required("inertial");
-    in.expect_object({"mass", "com", "inertia"});
-    L.inertial.mass = read_positive(in.required("mass"));
-    L.inertial.p_LCm = read_vec3(in.required("com"));
-    const JsonField I = in.required("inertia");
-    I.expect_object({"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
-    const double ixx = read_positive(I.required("ixx")), iyy = read_positive(I.required("iyy")),
-                 izz = read_positive(I.required("izz"));
-    const double ixy = I.required("ixy").number(), ixz = I.required("ixz").number(), iyz = I.required("iyz").number();
-    L.inertial.I_Cm << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
-    if (ixx + iyy < izz || ixx + izz < iyy || iyy + izz < ixx)
-      I.fail("moments must obey the triangle inequality, got " + describe(I.json()));
-    if (auto c = f.optional("collision")) {
-      c->expect_object({"spheres", "capsules"});
-      if (auto s = c->optional("spheres"))
-        for (const JsonField& e : s->elements()) {
-          e.expect_object({"centre", "radius"}, "a sphere");
-          L.spheres.push_back({read_vec3(e.required("centre")), read_positive(e.required("radius"))});
-        }
-      if (auto s = c->optional("capsules"))
-        for (const JsonField& e : s->elements()) {
-          e.expect_object({"a", "b", "radius"}, "a capsule");
-          L.capsules.push_back(
-              {read_vec3(e.required("a")), read_vec3(e.required("b")), read_positive(e.required("radius"))});
-        }
-    }
-    return L;
+    return *p;
   }
 
-  RobotDescriptionTpl<double> read(const JsonField& root) {
-    root.expect_object({"format", "version", "name", "description", "root", "links", "joints", "wbgrasp"});
-    if (const JsonField fmt = root.required("format"); fmt.string() != robot_format_name)
-      fmt.fail_expected("\"" + std::string(robot_format_name) + "\"");
-    (void)root.required("version").integer(robot_format_version, robot_format_version);
-    RobotDescriptionTpl<double> d;
-    d.name = root.required("name").string();
-    if (d.name.empty()) root.required("name").fail_expected("a non-empty string");
-    if (auto desc = root.optional("description")) d.description = desc->string();
-
-    const JsonField links = root.required("links");
-    for (const JsonField& f : links.elements("a non-empty array of links")) {
-      d.links.push_back(read_link(f));
-      const std::string& n = d.links.back().name;
-      if (link_index.count(n) != 0) f.required("name").fail("link name given twice, got " + describe(f.json()["name"]));
-      link_index.emplace(n, static_cast<int>(d.links.size()) - 1);
-    }
-    if (d.links.empty()) links.fail_expected("a non-empty array of links");
-    const int n = static_cast<int>(d.links.size());
-    d.joints.assign(static_cast<std::size_t>(n), JointTpl<double>{});
-    joint_path.assign(static_cast<std::size_t>(n), "root");
-
-    const JsonField r = root.required("root");
+  /// The root's placement {"link", "origin"} into d.joints[0] (and "root" into joint_index); the
+  /// link must be d's first link. d.links and d.joints are filled, link_index too.
+  void read_root(const JsonField& r, RobotDescriptionTpl<double>& d) {
     r.expect_object({"link", "origin"});
     if (link_named(r.required("link")) != 0)
       r.required("link").fail_expected("the first link, " + json_string(d.links[0].name));
     d.joints[0].name = "root";
     d.joints[0].parent = -1;
+    d.joints[0].type = JointType::fixed;
     if (auto o = r.optional("origin")) d.joints[0].X_PJ = read_origin(*o);
     joint_index.emplace("root", 0);
+  }
 
-    std::vector<bool> has_joint(static_cast<std::size_t>(n), false);
-    for (const JsonField& f : root.required("joints").elements("an array of joints")) {
-      const JsonField type = f.required("type");
-      const std::string t = type.string();
-      if (t == "fixed")
-        f.expect_object({"name", "type", "parent", "child", "origin"}, "a fixed joint");
-      else if (t == "revolute")
-        f.expect_object({"name", "type", "parent", "child", "origin", "axis", "limit", "damping"}, "a revolute joint");
-      else
-        type.fail_expected("\"revolute\" or \"fixed\"");
-      const JsonField child = f.required("child");
-      const int c = link_named(child);
-      if (c == 0) child.fail("the root link cannot be a joint's child, got " + describe(child.json()));
-      if (has_joint[static_cast<std::size_t>(c)])
-        child.fail("link is the child of two joints, got " + describe(child.json()));
-      has_joint[static_cast<std::size_t>(c)] = true;
-      JointTpl<double>& J = d.joints[static_cast<std::size_t>(c)];
-      joint_path[static_cast<std::size_t>(c)] = f.path();
-      J.name = f.required("name").string();
-      if (J.name.empty()) f.required("name").fail_expected("a non-empty string");
-      if (!joint_index.emplace(J.name, c).second)
-        f.required("name").fail("joint name given twice, got " + describe(f.json()["name"]));
-      const JsonField parent = f.required("parent");
-      J.parent = link_named(parent);
-      if (J.parent >= c)
-        parent.fail("must be listed in links before its child " +
-                    json_string(d.links[static_cast<std::size_t>(c)].name) + ", got " + describe(parent.json()));
-      if (auto o = f.optional("origin")) J.X_PJ = read_origin(*o);
-      if (t == "revolute") {
-        J.type = JointType::revolute;
-        const JsonField ax = f.required("axis");
-        J.axis = read_vec3(ax);
-        if (std::abs(J.axis.norm() - 1) > 1e-6) ax.fail_expected("a unit vector");
-        const JsonField lim = f.required("limit");
-        lim.expect_object({"lower_deg", "upper_deg", "effort"});
-        J.lower = deg_to_rad(lim.required("lower_deg").number());
-        J.upper = deg_to_rad(lim.required("upper_deg").number());
-        if (J.lower > J.upper) lim.required("upper_deg").fail_expected(">= lower_deg");
-        J.effort = read_nonnegative(lim.required("effort"));
-        if (auto dmp = f.optional("damping")) J.damping = read_nonnegative(*dmp);
-      }
-    }
-    for (int i = 1; i < n; ++i)
-      if (!has_joint[static_cast<std::size_t>(i)])
-        JsonField(links.json()[static_cast<std::size_t>(i)], links.source(),
-                  index_path(links.path(), static_cast<std::size_t>(i)))
-            .fail("no joint has this link as its child, got " + json_string(d.links[static_cast<std::size_t>(i)].name));
-
-    const JsonField w = root.required("wbgrasp");
-    w.expect_object({"floor_z", "part_links", "arms", "hands"});
+  /// What URDF cannot say, from the members floor_z, part_links, arms and hands of w (the
+  /// "wbgrasp" object of a robot file, or a URDF robot's sidecar; the caller checks w's keys).
+  void read_wbgrasp_keys(const JsonField& w, RobotDescriptionTpl<double>& d) const {
     const JsonField fz = w.required("floor_z");
     d.floor_z = fz.number();
     if (!(d.floor_z < 0)) fz.fail_expected("< 0 (below the table top)");
@@ -284,6 +189,118 @@ struct RobotReader {
         }
       }
     }
+  }
+
+  static LinkTpl<double> read_link(const JsonField& f) {
+    f.expect_object({"name", "part", "inertial", "collision"}, "a link");
+    LinkTpl<double> L;
+    L.name = f.required("name").string();
+    if (L.name.empty()) f.required("name").fail_expected("a non-empty string");
+    L.part = read_part(f.required("part"));
+    const JsonField in = f.required("inertial");
+    in.expect_object({"mass", "com", "inertia"});
+    L.inertial.mass = read_positive(in.required("mass"));
+    L.inertial.p_LCm = read_vec3(in.required("com"));
+    const JsonField I = in.required("inertia");
+    I.expect_object({"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+    const double ixx = read_positive(I.required("ixx")), iyy = read_positive(I.required("iyy")),
+                 izz = read_positive(I.required("izz"));
+    const double ixy = I.required("ixy").number(), ixz = I.required("ixz").number(), iyz = I.required("iyz").number();
+    L.inertial.I_Cm << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+    if (ixx + iyy < izz || ixx + izz < iyy || iyy + izz < ixx)
+      I.fail("moments must obey the triangle inequality, got " + describe(I.json()));
+    if (auto c = f.optional("collision")) {
+      c->expect_object({"spheres", "capsules"});
+      if (auto s = c->optional("spheres"))
+        for (const JsonField& e : s->elements()) {
+          e.expect_object({"centre", "radius"}, "a sphere");
+          L.spheres.push_back({read_vec3(e.required("centre")), read_positive(e.required("radius"))});
+        }
+      if (auto s = c->optional("capsules"))
+        for (const JsonField& e : s->elements()) {
+          e.expect_object({"a", "b", "radius"}, "a capsule");
+          L.capsules.push_back(
+              {read_vec3(e.required("a")), read_vec3(e.required("b")), read_positive(e.required("radius"))});
+        }
+    }
+    return L;
+  }
+
+  RobotDescriptionTpl<double> read(const JsonField& root) {
+    root.expect_object({"format", "version", "name", "description", "root", "links", "joints", "wbgrasp"});
+    if (const JsonField fmt = root.required("format"); fmt.string() != robot_format_name)
+      fmt.fail_expected("\"" + std::string(robot_format_name) + "\"");
+    (void)root.required("version").integer(robot_format_version, robot_format_version);
+    RobotDescriptionTpl<double> d;
+    d.name = root.required("name").string();
+    if (d.name.empty()) root.required("name").fail_expected("a non-empty string");
+    if (auto desc = root.optional("description")) d.description = desc->string();
+
+    const JsonField links = root.required("links");
+    for (const JsonField& f : links.elements("a non-empty array of links")) {
+      d.links.push_back(read_link(f));
+      const std::string& n = d.links.back().name;
+      if (link_index.count(n) != 0) f.required("name").fail("link name given twice, got " + describe(f.json()["name"]));
+      link_index.emplace(n, static_cast<int>(d.links.size()) - 1);
+    }
+    if (d.links.empty()) links.fail_expected("a non-empty array of links");
+    const int n = static_cast<int>(d.links.size());
+    d.joints.assign(static_cast<std::size_t>(n), JointTpl<double>{});
+    joint_path.assign(static_cast<std::size_t>(n), "root");
+
+    read_root(root.required("root"), d);
+
+    std::vector<bool> has_joint(static_cast<std::size_t>(n), false);
+    for (const JsonField& f : root.required("joints").elements("an array of joints")) {
+      const JsonField type = f.required("type");
+      const std::string t = type.string();
+      if (t == "fixed")
+        f.expect_object({"name", "type", "parent", "child", "origin"}, "a fixed joint");
+      else if (t == "revolute")
+        f.expect_object({"name", "type", "parent", "child", "origin", "axis", "limit", "damping"}, "a revolute joint");
+      else
+        type.fail_expected("\"revolute\" or \"fixed\"");
+      const JsonField child = f.required("child");
+      const int c = link_named(child);
+      if (c == 0) child.fail("the root link cannot be a joint's child, got " + describe(child.json()));
+      if (has_joint[static_cast<std::size_t>(c)])
+        child.fail("link is the child of two joints, got " + describe(child.json()));
+      has_joint[static_cast<std::size_t>(c)] = true;
+      JointTpl<double>& J = d.joints[static_cast<std::size_t>(c)];
+      joint_path[static_cast<std::size_t>(c)] = f.path();
+      J.name = f.required("name").string();
+      if (J.name.empty()) f.required("name").fail_expected("a non-empty string");
+      if (!joint_index.emplace(J.name, c).second)
+        f.required("name").fail("joint name given twice, got " + describe(f.json()["name"]));
+      const JsonField parent = f.required("parent");
+      J.parent = link_named(parent);
+      if (J.parent >= c)
+        parent.fail("must be listed in links before its child " +
+                    json_string(d.links[static_cast<std::size_t>(c)].name) + ", got " + describe(parent.json()));
+      if (auto o = f.optional("origin")) J.X_PJ = read_origin(*o);
+      if (t == "revolute") {
+        J.type = JointType::revolute;
+        const JsonField ax = f.required("axis");
+        J.axis = read_vec3(ax);
+        if (std::abs(J.axis.norm() - 1) > 1e-6) ax.fail_expected("a unit vector");
+        const JsonField lim = f.required("limit");
+        lim.expect_object({"lower_deg", "upper_deg", "effort"});
+        J.lower = deg_to_rad(lim.required("lower_deg").number());
+        J.upper = deg_to_rad(lim.required("upper_deg").number());
+        if (J.lower > J.upper) lim.required("upper_deg").fail_expected(">= lower_deg");
+        J.effort = read_nonnegative(lim.required("effort"));
+        if (auto dmp = f.optional("damping")) J.damping = read_nonnegative(*dmp);
+      }
+    }
+    for (int i = 1; i < n; ++i)
+      if (!has_joint[static_cast<std::size_t>(i)])
+        JsonField(links.json()[static_cast<std::size_t>(i)], links.source(),
+                  index_path(links.path(), static_cast<std::size_t>(i)))
+            .fail("no joint has this link as its child, got " + json_string(d.links[static_cast<std::size_t>(i)].name));
+
+    const JsonField w = root.required("wbgrasp");
+    w.expect_object({"floor_z", "part_links", "arms", "hands"});
+    read_wbgrasp_keys(w, d);
     return d;
   }
 
@@ -353,6 +370,56 @@ inline std::string point_text(const RobotModel& m, const PointOnLinkTpl<double>&
   return "{\"link\": " + json_string(m.link(p.link).name) + ", \"point\": " + vec_text(p.p_L) + "}";
 }
 
+/// The members floor_z, part_links, arms and hands of m as written in a robot file's "wbgrasp"
+/// object and in a URDF robot's sidecar, each line starting with `in`, ending in "}\n" (the
+/// hands object closed, no comma).
+inline std::string robot_wbgrasp_text(const RobotModel& m, const std::string& in) {
+  auto num = [](double v) { return format_number(v == 0 ? 0.0 : v); };
+  auto names = [&](const auto& indices, auto&& name) {
+    std::string s = "[";
+    for (std::size_t k = 0; k < indices.size(); ++k) s += (k ? ", " : "") + json_string(name(indices[k]));
+    return s + "]";
+  };
+  std::string s;
+  s += in + "\"floor_z\": " + num(m.floor_z()) + ",\n";
+  s += in + "\"part_links\": {";
+  for (std::size_t k = 0; k < robot_body_part_count; ++k)
+    s += std::string(k ? ", " : "") + "\"" + std::string(name_of(all_body_parts[k])) +
+         "\": " + json_string(m.link(*m.part_link(all_body_parts[k])).name);
+  s += "},\n";
+  auto joint_name = [&](int j) { return m.joint(j).name; };
+  s += in + "\"arms\": {\n";
+  for (Side side : both_sides) {
+    const auto& A = m.arm(side);
+    s += in + "  \"" + std::string(name_of(side)) + "\": {\"joints\": " + names(A.joints, joint_name) + ",\n";
+    s += in + "    \"elbow\": " + detail::point_text(m, A.elbow) + ", \"palm\": " + detail::point_text(m, A.palm) + "}";
+    s += side == Side::left ? ",\n" : "\n";
+  }
+  s += in + "},\n" + in + "\"hands\": {\n";
+  for (Side side : both_sides) {
+    const auto& H = m.hand(side);
+    s += in + "  \"" + std::string(name_of(side)) + "\": {\"palm\": " + json_string(m.link(H.palm).name) + ",\n";
+    s += in + "    \"joints\": " + names(H.joints, joint_name) + ",\n";
+    s += in + "    \"knuckle\": " + detail::point_text(m, H.knuckle) + ",\n";
+    s += in + "    \"preshapes_deg\": {\n";
+    for (Preshape p : all_preshapes) {
+      const auto& P = H.preshapes[index_of(p)];
+      auto vec = [](const HandVectorTpl<double>& v) {
+        std::string t = "[";
+        for (Eigen::Index k = 0; k < v.size(); ++k) t += (k ? ", " : "") + detail::robot_degrees(v[k]);
+        return t + "]";
+      };
+      s += in + "      \"" + std::string(name_of(p)) + "\": {\"open\": " + vec(P.open) + ",\n";
+      s += in + "      " + std::string(name_of(p).size() + 4, ' ') + "\"closed\": " + vec(P.closed) + "}";
+      s += p == Preshape::c_shape ? "\n" : ",\n";
+    }
+    s += in + "    }}";
+    s += side == Side::left ? ",\n" : "\n";
+  }
+  s += in + "}\n";
+  return s;
+}
+
 }  // namespace detail
 
 /// The text of the robot file for m: deterministic, every key in the documented order, one
@@ -360,11 +427,6 @@ inline std::string point_text(const RobotModel& m, const PointOnLinkTpl<double>&
 inline std::string format_robot(const RobotModel& m) {
   using detail::vec_text;
   auto num = [](double v) { return format_number(v == 0 ? 0.0 : v); };
-  auto names = [&](const auto& indices, auto&& name) {
-    std::string s = "[";
-    for (std::size_t k = 0; k < indices.size(); ++k) s += (k ? ", " : "") + json_string(name(indices[k]));
-    return s + "]";
-  };
   std::string s = "{\n";
   s += "  \"format\": " + json_string(robot_format_name) + ",\n";
   s += "  \"version\": " + std::to_string(robot_format_version) + ",\n";
@@ -405,42 +467,8 @@ inline std::string format_robot(const RobotModel& m) {
     s += i + 1 < m.link_count() ? "},\n" : "}\n";
   }
   s += "  ],\n  \"wbgrasp\": {\n";
-  s += "    \"floor_z\": " + num(m.floor_z()) + ",\n";
-  s += "    \"part_links\": {";
-  for (std::size_t k = 0; k < robot_body_part_count; ++k)
-    s += std::string(k ? ", " : "") + "\"" + std::string(name_of(all_body_parts[k])) +
-         "\": " + json_string(m.link(*m.part_link(all_body_parts[k])).name);
-  s += "},\n";
-  auto joint_name = [&](int j) { return m.joint(j).name; };
-  s += "    \"arms\": {\n";
-  for (Side side : both_sides) {
-    const auto& A = m.arm(side);
-    s += "      \"" + std::string(name_of(side)) + "\": {\"joints\": " + names(A.joints, joint_name) + ",\n";
-    s += "        \"elbow\": " + detail::point_text(m, A.elbow) + ", \"palm\": " + detail::point_text(m, A.palm) + "}";
-    s += side == Side::left ? ",\n" : "\n";
-  }
-  s += "    },\n    \"hands\": {\n";
-  for (Side side : both_sides) {
-    const auto& H = m.hand(side);
-    s += "      \"" + std::string(name_of(side)) + "\": {\"palm\": " + json_string(m.link(H.palm).name) + ",\n";
-    s += "        \"joints\": " + names(H.joints, joint_name) + ",\n";
-    s += "        \"knuckle\": " + detail::point_text(m, H.knuckle) + ",\n";
-    s += "        \"preshapes_deg\": {\n";
-    for (Preshape p : all_preshapes) {
-      const auto& P = H.preshapes[index_of(p)];
-      auto vec = [](const HandVectorTpl<double>& v) {
-        std::string t = "[";
-        for (Eigen::Index k = 0; k < v.size(); ++k) t += (k ? ", " : "") + detail::robot_degrees(v[k]);
-        return t + "]";
-      };
-      s += "          \"" + std::string(name_of(p)) + "\": {\"open\": " + vec(P.open) + ",\n";
-      s += "          " + std::string(name_of(p).size() + 4, ' ') + "\"closed\": " + vec(P.closed) + "}";
-      s += p == Preshape::c_shape ? "\n" : ",\n";
-    }
-    s += "        }}";
-    s += side == Side::left ? ",\n" : "\n";
-  }
-  s += "    }\n  }\n}\n";
+  s += detail::robot_wbgrasp_text(m, "    ");
+  s += "  }\n}\n";
   return s;
 }
 
