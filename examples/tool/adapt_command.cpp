@@ -1,7 +1,8 @@
 // wbgrasp adapt, wbgrasp learn: adapt a template grasp to an object (thesis ch. 6), and learn the
 // quality coefficients from labelled candidates (6.6).
 //
-//   wbgrasp adapt OBJECT.json [--template ID] [--database FILE] [--coefficients FILE] [--robot FILE]
+//   wbgrasp adapt OBJECT.json [--template ID] [--database FILE] [--coefficients FILE]
+//                 [--robot R.json|R.urdf] [--robot-sidecar FILE]
 //                 [--group-sets thesis|contiguous-runs|with-gaps] [--top N] [--out SEQ.json] [--json]
 //
 // Without --template the template is the database's choice (select). Every candidate (functional
@@ -11,7 +12,8 @@
 // quality and ten penalties, then the best one's mapped contacts; --out writes the template's
 // sequence mapped onto the object through the best candidate (a grasp-sequence file, atomically).
 //
-//   wbgrasp learn [--labels FILE] [--database FILE] [--robot FILE] [--out FILE] [--iterations N] [--seed S]
+//   wbgrasp learn [--labels FILE] [--database FILE] [--robot R.json|R.urdf] [--robot-sidecar FILE]
+//                 [--out FILE] [--iterations N] [--seed S]
 //
 // Scores every candidate of every labelled object (examples/data/adaptation/labels.json by
 // default) against its labelled template, then anneals the coefficients on the rank-order
@@ -32,7 +34,6 @@
 #include "wbgrasp/io/adaptation_json.hpp"
 #include "wbgrasp/io/database_json.hpp"
 #include "wbgrasp/io/object_json.hpp"
-#include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/selection/database.hpp"
 
@@ -47,7 +48,7 @@ struct AdaptCommandOptions {
   int template_id = 0;  // 0: the database's choice
   std::string database;
   std::string coefficients;
-  std::string robot;
+  std::string robot, robot_sidecar;
   std::string group_sets;  // empty: the coefficients file's
   std::size_t top = 10;
   std::string out;
@@ -87,7 +88,7 @@ int run_adapt(const AdaptCommandOptions& opt) {
   if (!db) return exit_bad_input;
   const std::optional<io::CoefficientsFile> coeffs = read_or_report(io::read_coefficients(opt.coefficients));
   if (!coeffs) return exit_bad_input;
-  const std::optional<RobotModel> robot = read_or_report(io::read_robot(opt.robot));
+  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
   if (!robot) return exit_bad_input;
   AdaptOptions ao;
   ao.match.rules = coeffs->group_sets;
@@ -189,7 +190,7 @@ int run_adapt(const AdaptCommandOptions& opt) {
 struct LearnCommandOptions {
   std::string labels;
   std::string database;
-  std::string robot;
+  std::string robot, robot_sidecar;
   std::string out;
   int iterations = 20000;
   std::uint64_t seed = 1;
@@ -200,7 +201,7 @@ int run_learn(const LearnCommandOptions& opt) {
   if (!labels) return exit_bad_input;
   const std::optional<TemplateDatabase> db = read_or_report(io::read_database(opt.database));
   if (!db) return exit_bad_input;
-  const std::optional<RobotModel> robot = read_or_report(io::read_robot(opt.robot));
+  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
   if (!robot) return exit_bad_input;
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
   AdaptOptions ao;
@@ -295,7 +296,7 @@ void add_adapt_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--coefficients", opt->coefficients, "Quality coefficients file")
       ->capture_default_str()
       ->type_name("FILE");
-  cmd->add_option("--robot", opt->robot, "Robot file")->capture_default_str()->type_name("FILE");
+  add_robot_options(cmd, opt->robot, opt->robot_sidecar);
   cmd->add_option("--group-sets", opt->group_sets,
                   "Group-set reading instead of the coefficients': thesis, contiguous-runs, with-gaps")
       ->type_name("R");
@@ -314,7 +315,7 @@ void add_adapt_command(CLI::App& app, std::function<int()>& action) {
       "the coefficients on the rank-order objective; exit 1 unless every object's best candidate is acceptable");
   learn->add_option("--labels", lopt->labels, "Labels file")->capture_default_str()->type_name("FILE");
   learn->add_option("--database", lopt->database, "Template database file")->capture_default_str()->type_name("FILE");
-  learn->add_option("--robot", lopt->robot, "Robot file")->capture_default_str()->type_name("FILE");
+  add_robot_options(learn, lopt->robot, lopt->robot_sidecar);
   learn->add_option("--out", lopt->out, "Write the coefficients file here (default: print it)")->type_name("FILE");
   learn->add_option("--iterations", lopt->iterations, "Annealing iterations")
       ->capture_default_str()

@@ -1,5 +1,7 @@
-// wbgrasp tool: what every command shares: exit codes, error lines, number formatting.
+// wbgrasp tool: what every command shares: exit codes, error lines, number formatting, the robot options.
 #pragma once
+
+#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/io/json_text.hpp"
 #include "wbgrasp/io/result.hpp"
+#include "wbgrasp/io/robot_urdf.hpp"
 #include "wbgrasp/robot/placement_check.hpp"
 
 namespace wbgrasp::tool {
@@ -59,6 +62,32 @@ inline std::string data_file(const std::filesystem::path& rel) {
 
 /// The shipped robot (used when --robot is not given).
 inline std::string default_robot_path() { return data_file(std::filesystem::path("robot") / "humanoid.json"); }
+
+/// Adds --robot FILE (a wbgrasp-robot .json or a .urdf) and --robot-sidecar FILE (the sidecar of a
+/// URDF robot; default: the URDF's name with .sidecar.json) to cmd. An empty robot means the shipped
+/// humanoid; `robot` may hold a default already (then it is shown in --help). `help` replaces the
+/// description of --robot.
+inline void add_robot_options(CLI::App* cmd, std::string& robot, std::string& sidecar, std::string help = {}) {
+  if (help.empty())
+    help = robot.empty() ? "Robot file, .json or .urdf (default: the shipped humanoid)" : "Robot file, .json or .urdf";
+  CLI::Option* o = cmd->add_option("--robot", robot, help);
+  if (!robot.empty()) o->capture_default_str();
+  o->type_name("R.json|R.urdf");
+  cmd->add_option("--robot-sidecar", sidecar,
+                  "Sidecar of a URDF robot: body parts, root placement, arms, hands (default: R.sidecar.json)")
+      ->type_name("FILE");
+}
+
+/// The robot of the --robot and --robot-sidecar options, read by io::read_robot_any (a .json
+/// robot file, or a .urdf with its sidecar); empty robot: the shipped humanoid. On a bad file,
+/// reports its one line ("<file>:<line>: <element> ...: <problem>, got <value>") and returns
+/// nullopt: the caller exits with exit_bad_input.
+inline std::optional<RobotModel> read_robot_option(const std::string& robot, const std::string& sidecar) {
+  const std::string file = robot.empty() ? default_robot_path() : robot;
+  std::optional<std::filesystem::path> side;
+  if (!sidecar.empty()) side = sidecar;
+  return read_or_report(io::read_robot_any(file, side));
+}
 
 /// True if the object can stand where its file puts it with the robot at q; else reports why
 /// ("<file>: <field>: cannot be placed: <reason>") and returns false (the caller exits 2).

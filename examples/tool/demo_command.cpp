@@ -2,9 +2,9 @@
 // world and keep its grasp sequence; show a recorded sequence.
 //
 //   wbgrasp demo record STREAM.json --object OBJECT.json --out SEQUENCE.json
-//                       [--robot ROBOT.json] [--contact analytic|mesh] [--mesh-edge M] [--merge-window S]
-//                       [--bump-window S]
-//                       [--loss-window S] [--json]
+//                       [--robot R.json|R.urdf] [--robot-sidecar FILE]
+//                       [--contact analytic|mesh] [--mesh-edge M] [--merge-window S]
+//                       [--bump-window S] [--loss-window S] [--json]
 //   wbgrasp demo show SEQUENCE.json [--json]
 //   wbgrasp demo teleop --object OBJECT.json --out STREAM.json ...   (teleop_command.cpp)
 //
@@ -25,7 +25,6 @@
 #include "wbgrasp/demonstration/record_demonstration.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/io/object_json.hpp"
-#include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/io/stream_json.hpp"
 #include "wbgrasp/robot/placement_check.hpp"
@@ -37,7 +36,7 @@ namespace {
 using io::Json;
 
 struct RecordArgs {
-  std::string stream, object, out, robot;
+  std::string stream, object, out, robot, robot_sidecar;
   double mesh_edge = simbody::WorldOptions{}.max_mesh_edge;
   std::string contact = "analytic";
   ReductionOptions reduction;
@@ -126,8 +125,7 @@ int run_record(const RecordArgs& a) {
   if (!stream) return exit_bad_input;
   std::optional<ObjectModel> model = read_or_report(io::read_object(a.object));
   if (!model) return exit_bad_input;
-  const std::string robot_file = a.robot.empty() ? default_robot_path() : a.robot;
-  const std::optional<RobotModel> robot = read_or_report(io::read_robot(robot_file));
+  const std::optional<RobotModel> robot = read_robot_option(a.robot, a.robot_sidecar);
   if (!robot) return exit_bad_input;
   if (!(a.mesh_edge >= 0.0005 && a.mesh_edge <= 0.02)) {
     report("--mesh-edge: must be from 0.0005 to 0.02 m, got " + num(a.mesh_edge));
@@ -232,7 +230,7 @@ void add_demo_command(CLI::App& app, std::function<int()>& action) {
   r->add_option("stream", rec->stream, "Demonstration stream (.json)")->required()->type_name("STREAM.json");
   r->add_option("--object", rec->object, "Object file (.json)")->required()->type_name("OBJECT.json");
   r->add_option("--out", rec->out, "Grasp sequence file to write")->required()->type_name("SEQUENCE.json");
-  r->add_option("--robot", rec->robot, "Robot file (default: the shipped humanoid)")->type_name("ROBOT.json");
+  add_robot_options(r, rec->robot, rec->robot_sidecar);
   add_contact_option(r, rec->contact);
   r->add_option("--mesh-edge", rec->mesh_edge, "With --contact mesh, the longest edge of the object's contact mesh, m")
       ->capture_default_str();

@@ -1,11 +1,13 @@
 // wbgrasp object: reading, describing and generating object files (thesis 3.4, 5.6.2).
 //
-//   wbgrasp object info FILE... [--json]
+//   wbgrasp object info FILE... [--robot R.json|R.urdf] [--robot-sidecar FILE] [--json]
 //   wbgrasp object random --count N [--seed S] --out DIR [--json]
 //
 // `object info` reads every file before it prints anything: if any file is bad, each bad file
 // gets its one line on stderr, nothing goes to stdout, and the exit code is 2. So a script gets
-// either the whole answer or none of it.
+// either the whole answer or none of it. With --robot, each object must also stand clear of that
+// robot at rest (the placement check world settle and demo record make): one that cannot is a bad
+// file too ("<file>: <field>: cannot be placed: <reason>"), and each record names the robot.
 //
 // `object random` writes DIR/random-001.json ... (the number has at least 3 digits, more when N >
 // 999), creating DIR if needed and replacing files of the same names. Each file is written
@@ -45,6 +47,7 @@ constexpr int max_random_count = 1000000;
 
 struct InfoOptions {
   std::vector<std::string> files;
+  std::string robot, robot_sidecar;  // robot empty: no placement check
   bool json = false;
 };
 
@@ -118,16 +121,29 @@ int run_info(const InfoOptions& opt) {
     else
       bad = true;
   }
+  std::optional<RobotModel> robot;
+  if (!opt.robot.empty() || !opt.robot_sidecar.empty()) {
+    robot = read_robot_option(opt.robot, opt.robot_sidecar);
+    if (!robot) return exit_bad_input;
+  }
+  if (bad) return exit_bad_input;
+  std::vector<PlacedObject> placed;
+  for (const ObjectModel& m : models) placed.push_back(place_on_table(m));
+  if (robot)
+    for (std::size_t i = 0; i < placed.size(); ++i)
+      bad = !placeable_or_report(*robot, robot->neutral_configuration(), placed[i], opt.files[i]) || bad;
   if (bad) return exit_bad_input;
 
   Json all = Json::array();
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    const PlacedObject o = place_on_table(models[i]);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const PlacedObject& o = placed[i];
     if (opt.json) {
       all.push_back(info_json(opt.files[i], o));
+      if (robot) all.back()["placed_clear_of_robot"] = robot->name();
     } else {
       if (i > 0) std::cout << "\n";
       print_info_text(opt.files[i], o);
+      if (robot) std::cout << "  placement     clear of the robot " << robot->name() << " at rest\n";
     }
   }
   if (opt.json) std::cout << all.dump(2) << "\n";
@@ -207,6 +223,8 @@ void add_object_command(CLI::App& app, std::function<int()>& action) {
       "Describe objects placed on the table: volume, mass, world bounding box, object frame, inertia, resting "
       "pose. Every file is read first; if any is bad, each bad one is reported and nothing is printed (exit 2).");
   info_cmd->add_option("files", info->files, "Object files (.json)")->required()->type_name("FILE");
+  add_robot_options(info_cmd, info->robot, info->robot_sidecar,
+                    "Also check that each object stands clear of this robot at rest (.json or .urdf)");
   info_cmd->add_flag("--json", info->json, "Print one JSON array, one record per file, SI field names");
   info_cmd->callback([info, &action] { action = [info] { return run_info(*info); }; });
 

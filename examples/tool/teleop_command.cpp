@@ -1,7 +1,7 @@
 // wbgrasp demo teleop: a person demonstrates a grasp by teleoperating the simulated robot (thesis
 // 4.1), and the tool writes what they did as a demonstration stream.
 //
-//   wbgrasp demo teleop --object OBJECT.json --out STREAM.json [--robot ROBOT.json]
+//   wbgrasp demo teleop --object OBJECT.json --out STREAM.json [--robot R.json|R.urdf] [--robot-sidecar FILE]
 //                       [--max-seconds T] [--name NAME] [--template N]
 //
 // The thesis's demonstrator moved trackers on their palms and elbows and pressed switches per
@@ -41,7 +41,6 @@
 #include "wbgrasp/geometry/object_model.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/io/object_json.hpp"
-#include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/io/stream_json.hpp"
 #include "wbgrasp/robot/forward_kinematics.hpp"
 #include "wbgrasp/robot/inverse_kinematics.hpp"
@@ -76,7 +75,7 @@ constexpr const char* key_help =
     "Shift is not needed. The mouse turns (left drag), pans (right drag) and zooms (wheel) the view.";
 
 struct TeleopArgs {
-  std::string object, out, robot, name;
+  std::string object, out, robot, robot_sidecar, name;
   double max_seconds = 120;
   int template_id = 0;
   std::string contact = "analytic";
@@ -389,8 +388,7 @@ std::vector<simbody::ViewerMarker> markers(const Session& s) {
 int run_teleop(const TeleopArgs& a) {
   std::optional<ObjectModel> model = read_or_report(io::read_object(a.object));
   if (!model) return exit_bad_input;
-  const std::string robot_file = a.robot.empty() ? default_robot_path() : a.robot;
-  const std::optional<RobotModel> robot = read_or_report(io::read_robot(robot_file));
+  const std::optional<RobotModel> robot = read_robot_option(a.robot, a.robot_sidecar);
   if (!robot) return exit_bad_input;
   if (!(a.max_seconds > 0 && a.max_seconds <= io::max_stream_seconds)) {
     report("--max-seconds: must be more than 0 and at most " + num(io::max_stream_seconds) + " s, got " +
@@ -527,7 +525,7 @@ void add_teleop_command(CLI::App& demo, std::function<int()>& action) {
   t->add_option("--object", args->object, "Object file (.json)")->required()->type_name("OBJECT.json");
   t->add_option("--out", args->out, "Demonstration stream file to write")->required()->type_name("STREAM.json");
   add_contact_option(t, args->contact);
-  t->add_option("--robot", args->robot, "Robot file (default: the shipped humanoid)")->type_name("ROBOT.json");
+  add_robot_options(t, args->robot, args->robot_sidecar);
   t->add_option("--max-seconds", args->max_seconds, "End after this much simulated time, s")->capture_default_str();
   t->add_option("--name", args->name, "The stream's name (default: the object's name + \"-teleop\")");
   t->add_option("--template", args->template_id, "The template grasp (1..7) this demonstrates, written to the stream");

@@ -1,7 +1,7 @@
 // wbgrasp world: the simulated world of thesis ch. 3 (the robot at its table, one object).
 //
 //   wbgrasp world settle OBJECT.json [--seconds T] [--contact analytic|mesh] [--table-contact support|mesh]
-//                        [--robot ROBOT.json] [--json]
+//                        [--robot R.json|R.urdf] [--robot-sidecar FILE] [--json]
 //
 // Places the object as its file says (resting on its lowest point), refuses it with exit 2 if it
 // cannot stand there (off the table top, overlapping the robot), then steps T simulated seconds
@@ -25,7 +25,6 @@
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/geometry/table.hpp"
 #include "wbgrasp/io/object_json.hpp"
-#include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/robot/placement_check.hpp"
 #include "wbgrasp/simbody/make_world.hpp"
 
@@ -37,7 +36,7 @@ using io::Json;
 
 struct SettleOptions {
   std::string object;
-  std::string robot;
+  std::string robot, robot_sidecar;
   double seconds = 3.0;
   std::string table_contact = "support";
   std::string contact = "analytic";
@@ -51,8 +50,7 @@ int run_settle(const SettleOptions& opt) {
   }
   std::optional<ObjectModel> model = read_or_report(io::read_object(opt.object));
   if (!model) return exit_bad_input;
-  const std::string robot_file = opt.robot.empty() ? default_robot_path() : opt.robot;
-  const std::optional<RobotModel> robot = read_or_report(io::read_robot(robot_file));
+  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
   if (!robot) return exit_bad_input;
   const PlacedObject placed = place_on_table(std::move(*model));
   const Eigen::VectorXd q_rest = robot.value().neutral_configuration();
@@ -165,7 +163,7 @@ void add_world_command(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::IsMember({"support", "mesh"}))
       ->capture_default_str();
   add_contact_option(cmd, settle->contact);
-  cmd->add_option("--robot", settle->robot, "Robot file (default: the shipped humanoid)")->type_name("ROBOT.json");
+  add_robot_options(cmd, settle->robot, settle->robot_sidecar);
   cmd->add_flag("--json", settle->json, "Print one JSON record, SI field names");
   cmd->callback([settle, &action] { action = [settle] { return run_settle(*settle); }; });
 }
