@@ -129,6 +129,18 @@ TEST_CASE("TemplateDatabase: the 14 training objects of 5.5 each rank their inte
     if (!wrong.empty()) msg << "; wrong:" << wrong;
     MESSAGE(msg.str());
     if (s == FeatureScaling::log) default_correct = correct;
+    // the README's figures: every scaling places all 14; the closest margins 5.17x (log, the croquet
+    // mallet), 1.38x (log_standardised), 1.71x (raw), 2.98x (standardised); log's median 18.5x
+    CHECK(correct == 14);
+    const double readme_closest = s == FeatureScaling::log                ? 5.17
+                                  : s == FeatureScaling::log_standardised ? 1.38
+                                  : s == FeatureScaling::raw              ? 1.71
+                                                                          : 2.98;
+    CHECK(closest == doctest::Approx(readme_closest).epsilon(0.005));
+    if (s == FeatureScaling::log) {
+      CHECK(closest_name.find("croquet") != std::string::npos);
+      CHECK(margins[margins.size() / 2] == doctest::Approx(18.5).epsilon(0.005));
+    }
   }
   CHECK(default_correct == 14);  // the thesis's 14 of 14 (5.5)
 }

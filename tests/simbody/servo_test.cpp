@@ -129,6 +129,10 @@ TEST_CASE("World servo: a sphere servoed into a fixed box presses harder the dee
   CHECK(forces.front() > 0);
   CHECK(forces.front() < 0.5 * f_max);
   CHECK(forces.back() == doctest::Approx(f_max).epsilon(0.03));
+  // the README's figures: 0.087, 0.44, 1.21, 2.51, 4.46 N at 0.1-1.5 mm, saturating at 6.56 N (5 %)
+  const std::vector<double> readme{0.087, 0.44, 1.21, 2.51, 4.46};
+  for (std::size_t k = 0; k < readme.size(); ++k) CHECK(forces[k] == doctest::Approx(readme[k]).epsilon(0.05));
+  CHECK(forces.back() == doctest::Approx(6.56).epsilon(0.05));
 }
 
 TEST_CASE("World servo: 11.3 N m holds 2 kg at 0.5 m and lets 6 kg fall") {

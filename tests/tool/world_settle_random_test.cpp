@@ -48,5 +48,7 @@ TEST_CASE("world settle: the 100 random objects of seed 1 each settle or are ref
   }
   MESSAGE("settled " << codes[0] << ", kept moving " << codes[1] << ", cannot be placed " << codes[2]);
   CHECK(codes[0] + codes[1] + codes[2] == 100);
-  CHECK(codes[0] >= 90);  // most random objects are stable where the generator put them (95 of 100)
+  // the README's figures: 95 settle where the generator put them, 5 overhang the table and are refused
+  CHECK(codes[0] == 95);
+  CHECK(codes[2] == 5);
 }
