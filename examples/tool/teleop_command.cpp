@@ -275,7 +275,7 @@ SessionEnd run_session(Session& session, simbody::RobotWorld& world, simbody::Vi
         }
       session.solve(q_cmd);
       const double t1 = std::min(max_seconds, static_cast<double>(++ticks) / ticks_per_second);  // no summed rounding
-      world.move_joints_to(q_cmd, t1 - world.time());
+      world.track_joints_to(q_cmd, t1 - world.time());  // as the replay of the stream does
       world.step_to(t1);
       if (world.time() >= max_seconds - 1e-9) {
         out.end = End::time_limit;

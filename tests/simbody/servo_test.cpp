@@ -165,3 +165,57 @@ TEST_CASE("World servo: 11.3 N m holds 2 kg at 0.5 m and lets 6 kg fall") {
   CHECK(t_fall > 0);
   CHECK(t_fall == doctest::Approx(0.30).epsilon(0.05));  // the README's 0.30 s
 }
+
+namespace {
+/// Streams a sine (amplitude 0.5 rad, 0.5 Hz, for 1 s) to one joint as targets 10 ms apart, by
+/// track_joints_to (tracked) or move_joints_to (ramps), then stops the stream; samples the target
+/// and the angle every millisecond.
+struct StreamRun {
+  std::vector<double> target, q;
+  double last_command = 0, last_slope = 0;
+};
+StreamRun stream_sine(bool tracked) {
+  bridge::RobotSpec robot;
+  robot.links = {base_link(), x_joint(0, V::Zero(), 1.0, V(0, 0.15, 0), 5.0)};
+  bridge::WorldSettings settings;
+  settings.gravity = false;
+  settings.table = false;
+  simbody::Simulation world(robot, {}, settings);
+  world.reset(Eigen::VectorXd::Zero(1), {});
+  StreamRun run;
+  const auto command = [](int tick) { return 0.5 * std::sin(kPi * 0.01 * tick); };
+  for (int tick = 1; tick <= 100; ++tick) {
+    const double t1 = 0.01 * tick;
+    const Eigen::VectorXd v = Eigen::VectorXd::Constant(1, command(tick));
+    if (tracked)
+      world.track_joints_to({0}, v, t1 - world.time());
+    else
+      world.move_joints_to({0}, v, t1 - world.time());
+    for (int k = 1; k <= 10; ++k) {
+      world.step_to(t1 - 0.01 + 0.001 * k);
+      run.target.push_back(world.joint_targets()[0]);
+      run.q.push_back(world.q()[0]);
+    }
+  }
+  run.last_command = command(100);  // 0, the sine at its steepest
+  run.last_slope = (command(100) - command(99)) / 0.01;
+  world.step_to(1.1);  // no more commands: braked to rest
+  run.target.push_back(world.joint_targets()[0]);
+  return run;
+}
+}  // namespace
+
+TEST_CASE("World servo: a stream of tracked targets is followed as closely as ramps, and brakes to rest") {
+  const StreamRun tracked = stream_sine(true), ramps = stream_sine(false);
+  double lag_tracked = 0, lag_ramps = 0;
+  for (std::size_t i = 0; i + 1 < tracked.q.size(); ++i) {
+    lag_tracked = std::max(lag_tracked, std::abs(tracked.q[i] - tracked.target[i]));
+    lag_ramps = std::max(lag_ramps, std::abs(ramps.q[i] - ramps.target[i]));
+  }
+  std::printf("stream targets: largest angle error %.2e rad tracked, %.2e rad ramps\n", lag_tracked, lag_ramps);
+  CHECK(lag_tracked < 1.5 * lag_ramps + 1e-4);
+  // after the last command the target brakes over one interval: half its motion further, at rest;
+  // a ramp stops at the command
+  CHECK(std::abs(tracked.target.back() - (tracked.last_command + tracked.last_slope * 0.01 / 2)) < 1e-3);
+  CHECK(std::abs(ramps.target.back() - ramps.last_command) < 1e-12);
+}

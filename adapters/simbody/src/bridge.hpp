@@ -100,6 +100,11 @@ class SimulationBackend {
   void set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values);
   /// The listed joints' targets move linearly to values within `seconds`; the others keep theirs.
   void move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds);
+  /// The listed joints' targets as one of a stream of targets about `seconds` apart: a smooth (C1)
+  /// path from the present target and its slope to values at `seconds` from now, arriving at the
+  /// secant speed; without a next one it brakes to rest over `seconds`, overshooting by half of the
+  /// last interval's motion. For teleoperation and stream replay; move_joints_to for rest to rest.
+  void track_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds);
   /// Targets that move linearly from the present ones to q_d in `seconds`, then stay.
   void move_joints_to(const Eigen::VectorXd& q_d, double seconds);
   Eigen::VectorXd joint_targets() const;  ///< now, as the servo uses them (clamped)

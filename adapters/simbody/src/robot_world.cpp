@@ -37,14 +37,22 @@ void RobotWorld::reset(const Eigen::VectorXd& q, const RigidTransform<double>& X
 
 void RobotWorld::set_joint_targets(const Eigen::VectorXd& q_d) { move_joints_to(q_d, 0); }
 
-void RobotWorld::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
+Eigen::VectorXd RobotWorld::non_hand_values(const Eigen::VectorXd& q_d, const char* what) const {
   if (q_d.size() != robot_.configuration_size())
-    throw std::invalid_argument("RobotWorld::move_joints_to: " + std::to_string(q_d.size()) + " targets for " +
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(q_d.size()) + " targets for " +
                                 std::to_string(robot_.configuration_size()) + " joints");
   Eigen::VectorXd values(static_cast<Eigen::Index>(non_hand_joints_.size()));
   for (std::size_t k = 0; k < non_hand_joints_.size(); ++k)
     values[static_cast<Eigen::Index>(k)] = q_d[non_hand_joints_[k]];
-  world_.move_joints_to(non_hand_joints_, values, seconds);
+  return values;
+}
+
+void RobotWorld::move_joints_to(const Eigen::VectorXd& q_d, double seconds) {
+  world_.move_joints_to(non_hand_joints_, non_hand_values(q_d, "RobotWorld::move_joints_to"), seconds);
+}
+
+void RobotWorld::track_joints_to(const Eigen::VectorXd& q_d, double seconds) {
+  world_.track_joints_to(non_hand_joints_, non_hand_values(q_d, "RobotWorld::track_joints_to"), seconds);
 }
 
 void RobotWorld::command_hand(Side side, const HandCommand& command) {

@@ -87,6 +87,9 @@ void Simulation::set_joint_targets(const std::vector<int>& joints, const Eigen::
 void Simulation::move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
   world_->move_joints_to(joints, values, seconds);
 }
+void Simulation::track_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
+  world_->track_joints_to(joints, values, seconds);
+}
 void Simulation::move_joints_to(const Eigen::VectorXd& q_d, double seconds) { world_->move_joints_to(q_d, seconds); }
 Eigen::VectorXd Simulation::joint_targets() const { return world_->joint_targets(); }
 void Simulation::set_servo_gains(double k_p, double saturation_speed) {

@@ -6,7 +6,10 @@
 // interpolates the stream's targets (stream.hpp), turns each arm's palm and elbow targets into arm angles by the
 // robot's inverse kinematics (3.3.1, started from the previous command so the arm moves continuously), moves the
 // command toward them by at most RecordOptions::max_joint_step per joint (limit_joint_step: near the workspace edge a
-// solution can jump) and gives it to the arm servos; hand commands go to the grasp controllers (3.3.2). The robot is
+// solution can jump) and gives it to the arm servos; hand commands go to the grasp controllers (3.3.2). The world
+// takes each tick's command as one of a stream when it can (`track_joints_to(q, seconds)`: a smooth target path
+// through the commands, as the Simbody adapter's), else as a ramp there within the tick (`move_joints_to(q,
+// seconds)`), else as a step (the concept's `set_joint_targets`). The robot is
 // placed once, at the start (reset); after that only the servos move it, and the object moves only by physics.
 //
 // At every tick it samples the world: configuration, object pose, contacts, and the parts the
@@ -294,7 +297,9 @@ std::vector<DemoSample> replay_stream(const R& robot, W& world, const PlacedObje
         world.command_hand(side, tg.hand);
       }
     }
-    if constexpr (requires { world.move_joints_to(cmd.q, dt); })
+    if constexpr (requires { world.track_joints_to(cmd.q, dt); })
+      world.track_joints_to(cmd.q, t1 - world.time());
+    else if constexpr (requires { world.move_joints_to(cmd.q, dt); })
       world.move_joints_to(cmd.q, t1 - world.time());
     else
       world.set_joint_targets(cmd.q);

@@ -10,12 +10,40 @@
 namespace wbgrasp::simbody::bridge::detail {
 
 double JointTarget::at(double t) const {
+  if (kind == Kind::track) {
+    const double tau = t - t0;
+    if (tau <= 0) return base + slope0 * tau;  // before it (an integrator's interpolated past): its tangent
+    if (tau < span) {                          // cubic Hermite on [t0, t0 + span]
+      const double s = tau / span, s2 = s * s, s3 = s2 * s;
+      return (2 * s3 - 3 * s2 + 1) * base + (s3 - 2 * s2 + s) * span * slope0 + (3 * s2 - 2 * s3) * goal +
+             (s3 - s2) * span * slope1;
+    }
+    const double b = std::min(tau - span, span);  // braking: the slope falls linearly to 0
+    return goal + slope1 * (b - b * b / (2 * span));
+  }
   if (rate == 0) return base;
   const double v = base + rate * (t - t0);
   return (rate > 0 ? v >= goal : v <= goal) ? goal : v;
 }
 
+double JointTarget::slope(double t) const {
+  if (kind == Kind::track) {
+    const double tau = t - t0;
+    if (tau <= 0) return slope0;
+    if (tau < span) {
+      const double s = tau / span, s2 = s * s;
+      return (6 * s2 - 6 * s) * (base - goal) / span + (3 * s2 - 4 * s + 1) * slope0 + (3 * s2 - 2 * s) * slope1;
+    }
+    const double b = tau - span;
+    return b < span ? slope1 * (1 - b / span) : 0.0;
+  }
+  if (rate == 0 || t < t0) return 0;
+  const double v = base + rate * (t - t0);
+  return (rate > 0 ? v >= goal : v <= goal) ? 0.0 : rate;
+}
+
 void JointTarget::hold(double value, double t) {
+  kind = Kind::ramp;
   base = goal = value;
   t0 = t;
   rate = 0;
@@ -23,10 +51,22 @@ void JointTarget::hold(double value, double t) {
 
 void JointTarget::ramp(double t, double to, double speed) {
   const double now = at(t);
+  kind = Kind::ramp;
   base = now;
   t0 = t;
   goal = to;
   rate = to > now ? speed : to < now ? -speed : 0.0;
+}
+
+void JointTarget::track(double t, double to, double seconds) {
+  const double now = at(t), now_slope = slope(t);
+  kind = Kind::track;
+  base = now;
+  t0 = t;
+  goal = to;
+  span = seconds;
+  slope0 = now_slope;
+  slope1 = (to - now) / seconds;
 }
 
 double JointServo::target_at(double t) const {
@@ -196,6 +236,7 @@ void HandController::regulate_grip(int f, const HandInputs& in, std::vector<Join
   const double rate =
       std::clamp(spec_.force_gain * (force_target_ - finger_forces_[f]), -spec_.close_rate, spec_.close_rate);
   const double now = base.target.at(in.t_targets);
+  base.target.kind = JointTarget::Kind::ramp;
   base.target.base = now;
   base.target.t0 = in.t_targets;
   base.target.rate = rate;

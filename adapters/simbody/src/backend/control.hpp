@@ -3,23 +3,38 @@
 // controllers the contacts it samples).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "../bridge.hpp"
 
 namespace wbgrasp::simbody::bridge::detail {
 
-/// A joint target that is piecewise linear in time: `base` at time `t0`, moving at `rate` (rad/s)
-/// until it reaches `goal`, then staying there. Continuous in time, so a servo that follows it
-/// exerts a continuous torque and the integrator need not restart when a rate changes.
+/// A joint target, continuous in time so that a servo that follows it exerts a continuous torque
+/// and the integrator need not restart when the target changes. Two kinds:
+/// - a ramp (rest to rest): `base` at time `t0`, moving at `rate` (rad/s) until it reaches `goal`,
+///   then staying there; its slope jumps where it starts and stops;
+/// - a track (a stream of targets, one every `span` seconds): a cubic Hermite segment from `base`
+///   with slope `slope0` at `t0` to `goal` at `t0 + span` with the secant slope `slope1`, so a stream
+///   of tracks is C1 (no slope jumps, the integrator keeps its step size through them). When no new
+///   target comes, the target brakes over one more span to rest at `goal + slope1 span / 2` (an
+///   overshoot of half a span's motion, the price of a slope without a jump).
 struct JointTarget {
+  enum class Kind : std::uint8_t { ramp, track };
+  Kind kind = Kind::ramp;
   double base = 0, t0 = 0, rate = 0, goal = 0;
+  double span = 0, slope0 = 0, slope1 = 0;  ///< the track's
 
   [[nodiscard]] double at(double t) const;
+  /// rad/s at time t.
+  [[nodiscard]] double slope(double t) const;
   /// Holds `value` from time t on.
   void hold(double value, double t);
   /// From the present value at time t, toward `to` at speed `speed` (> 0).
   void ramp(double t, double to, double speed);
+  /// From the present value and slope at time t, arriving at `to` at t + seconds (> 0) with the
+  /// secant slope.
+  void track(double t, double to, double seconds);
 };
 
 /// One revolute joint's servo (3.3.1): desired speed v_d = k_p (q_d - q), torque

@@ -935,6 +935,17 @@ void SimulationBackend::move_joints_to(const std::vector<int>& joints, const Eig
     impl_->restart([](State&) {});
 }
 
+void SimulationBackend::track_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds) {
+  if (values.size() != static_cast<Eigen::Index>(joints.size()))
+    throw std::invalid_argument("SimulationBackend::track_joints_to: " + std::to_string(values.size()) +
+                                " targets for " + std::to_string(joints.size()) + " joints");
+  if (!(seconds > 0)) return move_joints_to(joints, values, 0);
+  const double t = impl_->change_time();
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    impl_->servos.at(joints[k]).target.track(t, values[static_cast<Eigen::Index>(k)], seconds);
+  impl_->refresh();
+}
+
 void SimulationBackend::set_joint_target(int joint, double q_d) {
   impl_->servos.at(joint).target.hold(q_d, time());
   impl_->restart([](State&) {});

@@ -74,6 +74,10 @@ class RobotWorld {
   void set_joint_targets(const Eigen::VectorXd& q_d);
   /// As set_joint_targets, the targets moving linearly there within `seconds`.
   void move_joints_to(const Eigen::VectorXd& q_d, double seconds);
+  /// As set_joint_targets, q_d one of a stream of targets about `seconds` apart (a teleoperator's,
+  /// a replayed stream's): the targets follow a smooth path through the stream (Simulation::
+  /// track_joints_to), which the integrator follows with far fewer Jacobians than a ramp's kinks.
+  void track_joints_to(const Eigen::VectorXd& q_d, double seconds);
   /// Not grasping: the hand opens (at the close rate) to the preshape's open angles. Grasping:
   /// its fingers curl toward the preshape's closed angles and press with the force level
   /// (3.3.2); a new force level alone changes the grip of the grasp in progress.
@@ -99,6 +103,9 @@ class RobotWorld {
   [[nodiscard]] std::vector<BodyPart> touching_parts() const;
 
  private:
+  /// q_d's entries of the joints that are not a hand's; throws unless q_d is a whole configuration.
+  [[nodiscard]] Eigen::VectorXd non_hand_values(const Eigen::VectorXd& q_d, const char* what) const;
+
   RobotModel robot_;
   Simulation world_;
   std::array<int, 2> hands_{};             ///< simbody::Simulation hand index per side

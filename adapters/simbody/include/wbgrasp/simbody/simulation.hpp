@@ -147,6 +147,11 @@ class Simulation {
   void set_joint_targets(const std::vector<int>& joints, const Eigen::VectorXd& values);
   /// The listed joints' targets move linearly to values within `seconds`; the others keep theirs.
   void move_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds);
+  /// The listed joints' targets as one of a stream of targets about `seconds` apart: a smooth (C1)
+  /// path from the present target and its slope to values at `seconds` from now, arriving at the
+  /// secant speed; without a next one it brakes to rest over `seconds`, overshooting by half of the
+  /// last interval's motion. For teleoperation and stream replay; move_joints_to for rest to rest.
+  void track_joints_to(const std::vector<int>& joints, const Eigen::VectorXd& values, double seconds);
   /// Targets moving linearly from the present ones to q_d within `seconds`, then staying.
   void move_joints_to(const Eigen::VectorXd& q_d, double seconds);
   [[nodiscard]] Eigen::VectorXd joint_targets() const;  ///< now, clamped as the servo uses them
