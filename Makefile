@@ -25,7 +25,7 @@ test-all: build
 asan: deps
 	cmake --preset asan-ubsan
 	cmake --build --preset asan-ubsan -j $(JOBS)
-	ctest --preset asan-ubsan -LE "slow|physics-long|learning-long"
+	ctest --preset asan-ubsan -LE "slow|physics-long|learning-long|robustness-long"
 
 bench:
 	scripts/install-deps.sh --bench

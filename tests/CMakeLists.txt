@@ -7,7 +7,8 @@ target_link_libraries(wbgrasp_test_main PUBLIC doctest::doctest wbgrasp::core)
 # One test executable per module folder; every TEST_CASE becomes a CTest test.
 # Tests that take long carry the doctest decorator test_suite("slow") and the CTest label "slow";
 # test_suite("physics-long") labels the long physics tests of the default run that the sanitizer
-# run skips; test_suite("learning-long") the long learning runs (leave-one-out) it skips too. A
+# run skips; test_suite("learning-long") the long learning runs (leave-one-out) and
+# test_suite("robustness-long") the 1,000-object robustness run, which it skips too. A
 # labelled test's name must not contain a comma or a semicolon: doctest's CMake looks the suite up
 # with --test-case=<name>, and doctest splits filters at commas.
 function(wbgrasp_test_module dir)

@@ -226,16 +226,18 @@ TEST_CASE("parse_object: every malformed file gives one line naming the file, th
       {with(R"({"shape": "sphere"})"), "mug.json: primitives[0].radius: missing required key"},
       {with(R"({"shape": "cylinder", "radius": 0.02})"), "mug.json: primitives[0].length: missing required key"},
       // sizes: zero, negative, not a number, out of range
-      {with(R"({"shape": "sphere", "radius": 0})"), "mug.json: primitives[0].radius: must be > 0, got 0"},
+      {with(R"({"shape": "sphere", "radius": 0})"),
+       "mug.json: primitives[0].radius: must be from 0.0005 to 0.6 m, got 0"},
       {with(sphere + R"(, {"shape": "cylinder", "radius": -0.01, "length": 0.1})"),
-       "mug.json: primitives[1].radius: must be > 0, got -0.01"},
+       "mug.json: primitives[1].radius: must be from 0.0005 to 0.6 m, got -0.01"},
       {with(R"({"shape": "cylinder", "radius": 0.01, "length": 0.0})"),
-       "mug.json: primitives[0].length: must be > 0, got 0"},
+       "mug.json: primitives[0].length: must be from 0.001 to 1.2 m, got 0"},
       {with(R"({"shape": "box", "size": [0.2, -0.02, 0.25]})"),
-       "mug.json: primitives[0].size[1]: must be > 0, got -0.02"},
-      {with(R"({"shape": "box", "size": [0.2, 0.02, -0.0]})"), "mug.json: primitives[0].size[2]: must be > 0, got -0.0"},
-      {with(sphere, R"("density": 0)"), "mug.json: density: must be > 0, got 0"},
-      {with(sphere, R"("density": -267)"), "mug.json: density: must be > 0, got -267"},
+       "mug.json: primitives[0].size[1]: must be from 0.001 to 1.2 m, got -0.02"},
+      {with(R"({"shape": "box", "size": [0.2, 0.02, -0.0]})"),
+       "mug.json: primitives[0].size[2]: must be from 0.001 to 1.2 m, got -0.0"},
+      {with(sphere, R"("density": 0)"), "mug.json: density: must be from 1 to 25000 kg/m^3, got 0"},
+      {with(sphere, R"("density": -267)"), "mug.json: density: must be from 1 to 25000 kg/m^3, got -267"},
       {with(R"({"shape": "sphere", "radius": "NaN"})"),
        "mug.json: primitives[0].radius: must be a number, got \"NaN\""},
       {with(R"({"shape": "sphere", "radius": 1e999})"),
@@ -314,7 +316,7 @@ TEST_CASE("parse_object: every malformed file gives one line naming the file, th
 
 TEST_CASE("parse_object: the first problem in file order is the one reported") {
   CHECK(message_of(with(R"({"shape": "sphere", "radius": -1}, {"shape": "sphere", "radius": -2})")) ==
-        "mug.json: primitives[0].radius: must be > 0, got -1");
+        "mug.json: primitives[0].radius: must be from 0.0005 to 0.6 m, got -1");
   // type and key checks of the whole document come before the value rules
   CHECK(message_of(with(R"({"shape": "sphere", "radius": -1})", R"("density": "x")")) ==
         "mug.json: density: must be a number, got \"x\"");
@@ -333,7 +335,8 @@ TEST_CASE("validate_object: the rules hold for models built in code") {
   CHECK(io::validate_object(m, "paddle.json").ok());
   ObjectModel bad = m;
   std::get<Box>(bad.primitives[2]).half_extents.y() = -0.01;
-  CHECK(io::validate_object(bad, "p.json").error().message == "p.json: primitives[2].size[1]: must be > 0, got -0.02");
+  CHECK(io::validate_object(bad, "p.json").error().message ==
+        "p.json: primitives[2].size[1]: must be from 0.001 to 1.2 m, got -0.02");
   bad = m;
   std::get<Sphere>(bad.primitives[0]).radius = std::nan("");
   CHECK(io::validate_object(bad, "p.json").error().message ==
@@ -371,7 +374,8 @@ TEST_CASE("write_object: atomic, and nothing half-written is left on an error") 
   SUBCASE("an invalid model leaves the old file as it was") {
     ObjectModel bad = m;
     bad.density = -1;
-    CHECK(io::write_object(file, bad).error().message == file.string() + ": density: must be > 0, got -1");
+    CHECK(io::write_object(file, bad).error().message ==
+          file.string() + ": density: must be from 1 to 25000 kg/m^3, got -1");
     CHECK(slurp(file) == first);
     CHECK(t.entries() == std::vector<std::string>{"paddle.json"});
   }

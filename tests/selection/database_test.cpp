@@ -289,16 +289,16 @@ TEST_CASE("TemplateDatabase: add grows the database and refits the scaling, and 
     bad.primitives[0] = Sphere{-0.01};
     const io::Result<void> e = db.add({bad, 1, EntrySource::learned}, "pawn.json");
     REQUIRE(!e.ok());
-    CHECK(e.error().message == "pawn.json: primitives[0].radius: must be > 0, got -0.01");
+    CHECK(e.error().message == "pawn.json: primitives[0].radius: must be from 0.0005 to 0.6 m, got -0.01");
     CHECK(!db.rank(bad).ok());
-    CHECK(db.rank(bad).error().message == "chess-pawn: primitives[0].radius: must be > 0, got -0.01");
+    CHECK(db.rank(bad).error().message == "chess-pawn: primitives[0].radius: must be from 0.0005 to 0.6 m, got -0.01");
   }
-  SUBCASE("an object too large for its mass to be a number") {
+  SUBCASE("an object past the size bound (its mass would not be a number)") {
     ObjectModel huge = newcomer;
     huge.primitives = {Box{Vec3<double>(1e200, 1e200, 1e200)}};
     const io::Result<void> e = db.add({huge, 1, EntrySource::learned}, "huge.json");
     REQUIRE(!e.ok());
-    CHECK(e.error().message == "huge.json: primitives: too large: its mass or inertia overflows");
+    CHECK(e.error().message == "huge.json: primitives[0].size[0]: must be from 0.001 to 1.2 m, got 2e+200");
   }
   SUBCASE("a template twice, or without an id") {
     GraspSequence t = db.templates()[2];

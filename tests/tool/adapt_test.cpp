@@ -314,7 +314,7 @@ TEST_CASE("adapt and learn: bad input exits 2 with one line naming the file or o
   const std::vector<Case> cases{
       {{"adapt", (t.path / "missing.json").string()}, "missing.json: cannot read: No such file or directory"},
       {{"adapt", (t.path / "neg.json").string(), "--out", out},
-       "neg.json: primitives[0].radius: must be > 0, got -0.01"},
+       "neg.json: primitives[0].radius: must be from 0.0005 to 0.6 m, got -0.01"},
       {{"adapt", pawn, "--template", "9", "--out", out}, "--template: Value 9 not in range 1 to 7"},
       {{"adapt", pawn, "--coefficients", (t.path / "negc.json").string(), "--out", out},
        "negc.json: coefficients.collision: must be a coefficient >= 0, got -0.5"},

@@ -97,7 +97,7 @@ TEST_CASE("select: bad input exits 2 with one line naming the file, the field an
   };
   const std::vector<Case> cases{
       {{"select", (t.path / "missing.json").string()}, "missing.json: cannot read: No such file or directory"},
-      {{"select", bad}, "bad.json: primitives[0].length: must be > 0, got -1"},
+      {{"select", bad}, "bad.json: primitives[0].length: must be from 0.001 to 1.2 m, got -1"},
       {{"select", pawn, "--database", db},
        "db.json: templates[0]: " + (t.path / "nope.json").string() + ": cannot read: No such file or directory"},
       {{"select", pawn, "--database", (t.path / "none.json").string()}, "none.json: cannot read"},

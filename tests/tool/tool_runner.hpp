@@ -55,9 +55,13 @@ struct TempDir {
   TempDir& operator=(const TempDir&) = delete;
 };
 
-/// Runs `wbgrasp args...` with stdout and stderr captured in files of `scratch`.
-inline Run run(const fs::path& scratch, const std::vector<std::string>& args) {
-  std::string cmd = quoted(WBGRASP_TOOL);
+/// Runs `wbgrasp args...` with stdout and stderr captured in files of `scratch`. With a time limit
+/// (seconds > 0) it runs under timeout(1), killed 5 s after the limit: code 124 says it timed out,
+/// 128 + n that signal n ended it; without one a signal gives code -1.
+inline Run run(const fs::path& scratch, const std::vector<std::string>& args, int time_limit_seconds = 0) {
+  std::string cmd =
+      time_limit_seconds > 0 ? "timeout --kill-after=5 " + std::to_string(time_limit_seconds) + " " : std::string();
+  cmd += quoted(WBGRASP_TOOL);
   // appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on " " + std::string&&
   for (const std::string& a : args) {
     cmd += ' ';

@@ -203,9 +203,9 @@ TEST_CASE("object info: a malformed file exits 2 with one line naming the file a
       {R"({"primitives": [{"shape": "sphere", "radius": 0.02}]})", "name: missing required key"},
       {R"({"name": "mug", "primitives": []})", "primitives: must not be empty, got []"},
       {R"({"name": "mug", "primitives": [{"shape": "sphere", "radius": 0.02}, {"shape": "cylinder", "radius": -0.01, "length": 0.1}]})",
-       "primitives[1].radius: must be > 0, got -0.01"},
+       "primitives[1].radius: must be from 0.0005 to 0.6 m, got -0.01"},
       {R"({"name": "mug", "primitives": [{"shape": "box", "size": [0.1, 0, 0.1]}]})",
-       "primitives[0].size[1]: must be > 0, got 0"},
+       "primitives[0].size[1]: must be from 0.001 to 1.2 m, got 0"},
       {R"({"name": "mug", "primitives": [{"shape": "sphere", "radius": "NaN"}]})",
        "primitives[0].radius: must be a number, got \"NaN\""},
       {R"({"name": "mug", "primitives": [{"shape": "sphere", "radius": 1e999}]})",
@@ -255,7 +255,7 @@ TEST_CASE("object info: missing files and bad files among good ones") {
   r = run(t.path, {"object", "info", good.string(), bad.string(), good.string(), missing.string()});
   CHECK(r.code == 2);
   CHECK(r.out.empty());
-  CHECK(r.err == "wbgrasp: " + bad.string() + ": primitives[0].radius: must be > 0, got 0\nwbgrasp: " +
+  CHECK(r.err == "wbgrasp: " + bad.string() + ": primitives[0].radius: must be from 0.0005 to 0.6 m, got 0\nwbgrasp: " +
                      missing.string() + ": cannot read: No such file or directory\n");
 
   r = run(t.path, {"object", "info", good.string(), good.string()});

@@ -68,7 +68,9 @@ TEST_CASE("world settle: objects that cannot be placed exit 2 with one line nami
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 
   const fs::path big = t.path / "big.json";
-  spit(big, R"({"name": "big", "primitives": [{"shape": "box", "size": [1.5, 0.2, 0.2]}]})");
+  // within the object bounds (edges up to 1.2 m), but deeper than the table top's 0.8 m
+  spit(big,
+       R"({"name": "big", "primitives": [{"shape": "box", "size": [0.2, 1.0, 0.2]}], "pose": {"position": [0, 0.4]}})");
   r = run(t.path, {"world", "settle", big.string()});
   CHECK(r.code == 2);
   CHECK(r.err.find("primitives: cannot be placed: too large for the table top") != std::string::npos);

@@ -1,11 +1,18 @@
 #include "wbgrasp/simbody/make_world.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "bridge.hpp"
 #include "convert.hpp"
+#include "wbgrasp/geometry/validate_object.hpp"
 
 namespace wbgrasp::simbody {
 
 Simulation make_simulation(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options) {
+  // the one object validation (validate_object.hpp), as every other entry point applies it
+  if (Result<void> v = validate_object(object.model, object.model.name.empty() ? "object" : object.model.name); !v)
+    throw std::invalid_argument("simbody::make_simulation: " + v.error().message);
   bridge::WorldSettings settings;
   settings.contact_model =
       options.contact == ContactModel::mesh ? bridge::ContactModel::mesh : bridge::ContactModel::analytic;

@@ -4,7 +4,7 @@
 // trust (an object to rank, a template to add), returns a Result: the value, or an Error whose
 // message is one line naming the source, the place in it and the bad value, e.g.
 //
-//   mug.json: primitives[1].radius: must be > 0, got -0.01
+//   mug.json: primitives[1].radius: must be from 0.0005 to 0.6 m, got -0.01
 //
 // C++20 has no std::expected; Result is the small part of it the library needs. Nothing throws
 // for bad input; a Result asked for the value it does not hold throws BadResultAccess (a

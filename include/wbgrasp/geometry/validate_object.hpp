@@ -1,17 +1,22 @@
 // wbgrasp: the value rules every object model must meet, for every entry point that takes one
-// (the object reader, the template database, selection). Not yet the bounds of what the robot can
-// grasp or the table hold: every number finite, sizes and density > 0, template ids in range.
+// (the object reader and writer, the template database, selection, the simulator's world): every
+// number finite, sizes, density and mass within the documented bounds of ObjectBounds (what the
+// robot could ever grasp or the table hold, with margin), the centre of mass over the table top,
+// template ids in range. One function decides, so every command gives an object the same verdict.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <numbers>
 #include <string>
 #include <string_view>
 
 #include "wbgrasp/base/messages.hpp"
 #include "wbgrasp/base/result.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
+#include "wbgrasp/geometry/table.hpp"
 
 namespace wbgrasp {
 
@@ -19,7 +24,39 @@ namespace wbgrasp {
 inline constexpr int min_template_id = 1;
 inline constexpr int max_template_id = 7;
 
+/// The bounds of an acceptable object (SI units). Chosen with margin around what the default robot
+/// at its table could ever grasp: the thesis's random objects have primitives of 1 to 12 inches
+/// (25.4 to 304.8 mm), the shipped objects 8 mm (a rim) to 0.7 m (a plank) and 2.8 g to 1.8 kg.
+struct ObjectBounds {
+  /// m, every primitive dimension (a sphere's or cylinder's diameter, a cylinder's length, a box's
+  /// edge): from a card's thickness to the table top's width.
+  static constexpr double min_dimension = 0.001, max_dimension = 1.2;
+  /// m, the object's height (its primitives stacked along the model z axis) and its width (the
+  /// widest primitive): at most the table top's width.
+  static constexpr double max_extent = 1.2;
+  /// kg/m^3: from the lightest foams to past the densest metals (osmium, 22,590).
+  static constexpr double min_density = 1, max_density = 25000;
+  /// kg, density times volume: from a paper clip to well past what both arms can lift (a shoulder
+  /// holds about 6 kg at arm's length).
+  static constexpr double min_mass = 0.0005, max_mass = 25;
+};
+
 namespace detail {
+
+/// m^3 of one primitive.
+inline double primitive_volume(const Primitive& p) {
+  if (const auto* s = std::get_if<Sphere>(&p)) return 4.0 / 3.0 * std::numbers::pi * s->radius * s->radius * s->radius;
+  if (const auto* c = std::get_if<Cylinder>(&p)) return std::numbers::pi * c->radius * c->radius * 2 * c->half_length;
+  const auto& b = std::get<Box>(p);
+  return 8 * b.half_extents[0] * b.half_extents[1] * b.half_extents[2];
+}
+
+/// m, a primitive's extent along the model z axis (the axis its object stacks primitives along).
+inline double primitive_height(const Primitive& p) {
+  if (const auto* s = std::get_if<Sphere>(&p)) return 2 * s->radius;
+  if (const auto* c = std::get_if<Cylinder>(&p)) return 2 * c->half_length;
+  return 2 * std::get<Box>(p).half_extents[2];
+}
 
 /// The first broken value rule of the object format in m, as "<path>: <problem>, got <value>"
 /// with the path of the file it would be written to; empty if m is valid.
@@ -27,11 +64,21 @@ inline std::string first_object_problem(const ObjectModel& m) {
   auto got = [](const std::string& path, std::string_view rule, double v) {
     return path + ": " + std::string(rule) + ", got " + format_number(v);
   };
-  // a length, a density: finite and > 0
-  auto positive = [&](const std::string& path, double v) -> std::string {
+  // a bound as people write it ("0.0005", "25000")
+  auto bound = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return std::string(b);
+  };
+  // a number finite and within [lo, hi] (unit: for the message)
+  auto within = [&](const std::string& path, double v, double lo, double hi, std::string_view unit) -> std::string {
     if (!std::isfinite(v)) return got(path, "must be a finite number", v);
-    if (!(v > 0)) return got(path, "must be > 0", v);
+    if (!(v >= lo && v <= hi))
+      return got(path, "must be from " + bound(lo) + " to " + bound(hi) + " " + std::string(unit), v);
     return {};
+  };
+  auto dimension = [&](const std::string& path, double v) {
+    return within(path, v, ObjectBounds::min_dimension, ObjectBounds::max_dimension, "m");
   };
   auto finite = [&](const std::string& path, double v) -> std::string {
     return std::isfinite(v) ? std::string() : got(path, "must be a finite number", v);
@@ -46,22 +93,58 @@ inline std::string first_object_problem(const ObjectModel& m) {
   for (std::size_t i = 0; i < m.primitives.size(); ++i) {
     const std::string at = index_path("primitives", i);
     std::string p;
+    // a radius is checked as the diameter it gives, and reported as the file's radius
+    auto radius = [&](const std::string& path, double r) -> std::string {
+      if (!std::isfinite(r)) return got(path, "must be a finite number", r);
+      if (!(2 * r >= ObjectBounds::min_dimension && 2 * r <= ObjectBounds::max_dimension))
+        return got(path,
+                   "must be from " + bound(ObjectBounds::min_dimension / 2) + " to " +
+                       bound(ObjectBounds::max_dimension / 2) + " m",
+                   r);
+      return {};
+    };
     if (const auto* s = std::get_if<Sphere>(&m.primitives[i])) {
-      p = positive(at + ".radius", s->radius);
+      p = radius(at + ".radius", s->radius);
     } else if (const auto* c = std::get_if<Cylinder>(&m.primitives[i])) {
-      p = positive(at + ".radius", c->radius);
-      if (p.empty()) p = positive(at + ".length", 2 * c->half_length);
+      p = radius(at + ".radius", c->radius);
+      if (p.empty()) p = dimension(at + ".length", 2 * c->half_length);
     } else {
       const auto& b = std::get<Box>(m.primitives[i]);
-      for (int k = 0; k < 3 && p.empty(); ++k) p = positive(index_path(at + ".size", k), 2 * b.half_extents[k]);
+      for (int k = 0; k < 3 && p.empty(); ++k) p = dimension(index_path(at + ".size", k), 2 * b.half_extents[k]);
     }
     if (!p.empty()) return p;
   }
+  // the widest primitive is within max_dimension (== max_extent); the stack's height may not be
+  double height = 0, volume = 0;
+  for (const Primitive& p : m.primitives) {
+    height += primitive_height(p);
+    volume += primitive_volume(p);
+  }
+  if (height > ObjectBounds::max_extent)
+    return got("primitives",
+               "stacked along the model z axis, must be at most " + bound(ObjectBounds::max_extent) + " m tall",
+               height);
+  const Table table;
   for (int k = 0; k < 2; ++k)
     if (auto p = finite(index_path("pose.position", k), m.placement.position_xy[k]); !p.empty()) return p;
+  if (auto p = within("pose.position[0]", m.placement.position_xy[0], -table.half_width, table.half_width,
+                      "m (the centre of mass over the table top)");
+      !p.empty())
+    return p;
+  if (auto p = within("pose.position[1]", m.placement.position_xy[1], 0, table.depth,
+                      "m (the centre of mass over the table top)");
+      !p.empty())
+    return p;
   for (int k = 0; k < 3; ++k)
     if (auto p = finite(index_path("pose.rpy_deg", k), rad_to_deg(m.placement.rpy[k])); !p.empty()) return p;
-  if (auto p = positive("density", m.density); !p.empty()) return p;
+  if (auto p = within("density", m.density, ObjectBounds::min_density, ObjectBounds::max_density, "kg/m^3"); !p.empty())
+    return p;
+  const double mass = m.density * volume;
+  if (!(mass >= ObjectBounds::min_mass && mass <= ObjectBounds::max_mass))
+    return got("density",
+               "times the volume " + format_number(volume) + " m^3 must give a mass from " +
+                   bound(ObjectBounds::min_mass) + " to " + bound(ObjectBounds::max_mass) + " kg",
+               mass);
   for (std::size_t i = 0; i < m.intended_templates.size(); ++i) {
     const int t = m.intended_templates[i];
     const std::string at = index_path("intended_templates", i);
@@ -78,8 +161,9 @@ inline std::string first_object_problem(const ObjectModel& m) {
 }  // namespace detail
 
 /// Checks the value rules of the object format on a model (what the reader enforces after the
-/// types: non-empty name and primitives, sizes and density finite and > 0, every number finite,
-/// template ids 1..7 and none twice, UTF-8 text).
+/// types: non-empty name and primitives, every number finite, sizes, height, density and mass
+/// within ObjectBounds, the centre of mass over the default table top, template ids 1..7 and none
+/// twice, UTF-8 text).
 /// @param source names the model in the message (normally the file it is read from or written to)
 /// @return success, or an Error "<source>: <path>: <problem>, got <value>", the path as in the file
 ///   (a box's size is reported as the full edge: twice the half extent).

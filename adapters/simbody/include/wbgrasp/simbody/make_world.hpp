@@ -33,7 +33,8 @@ struct WorldOptions {
 };
 
 /// The robot at its table with the object, its body frame the object frame O of 3.4.2, reset to
-/// the robot's neutral configuration and the object at its table pose.
+/// the robot's neutral configuration and the object at its table pose. Throws std::invalid_argument
+/// with validate_object's message when the object breaks a rule of the object format (its bounds).
 Simulation make_simulation(const RobotModel& robot, const PlacedObject& object, const WorldOptions& options = {});
 
 }  // namespace wbgrasp::simbody
