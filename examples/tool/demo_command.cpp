@@ -230,7 +230,14 @@ int run_record(const RecordArgs& a) {
   simbody::RobotWorld world(robot.value(), placed, wo);
   RecordOptions ro;
   ro.reduction = a.reduction;
-  Recording rec = record_demonstration(robot.value(), world, placed, stream.value(), ro);
+  std::optional<Recording> recorded;
+  try {
+    recorded = record_demonstration(robot.value(), world, placed, stream.value(), ro);
+  } catch (const simbody::SimulationFailure& e) {  // the run's outcome, not an internal error; nothing written
+    report(a.stream + ": " + e.what());
+    return exit_failed;
+  }
+  Recording& rec = *recorded;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   rec.sequence.provenance = record_provenance(a, robot_file_of(a.robot), ro);
   if (io::Result<void> w = io::write_sequence(a.out, rec.sequence); !w) {

@@ -102,7 +102,13 @@ int run_settle(const SettleOptions& opt) {
   options.table_support_points = opt.table_contact == "support";
   simbody::Simulation world = simbody::make_simulation(robot.value(), placed, options);
   const auto wall_built = std::chrono::steady_clock::now();
-  const simbody::SettleReport r = simbody::watch_settle(world, opt.seconds);
+  simbody::SettleReport r;
+  try {
+    r = simbody::watch_settle(world, opt.seconds);
+  } catch (const simbody::SimulationFailure& e) {  // the run's outcome, not an internal error
+    report(opt.object + ": " + e.what());
+    return exit_failed;
+  }
   const double build_s = std::chrono::duration<double>(wall_built - wall_start).count();
   print_settle(opt, placed.model.name, world, r, build_s);
   const int out = finish_output();

@@ -219,3 +219,27 @@ TEST_CASE("World servo: a stream of tracked targets is followed as closely as ra
   CHECK(std::abs(tracked.target.back() - (tracked.last_command + tracked.last_slope * 0.01 / 2)) < 1e-3);
   CHECK(std::abs(ramps.target.back() - ramps.last_command) < 1e-12);
 }
+
+TEST_CASE("World: a simulation that cannot go on throws SimulationFailure with its time, not another exception") {
+  bridge::RobotSpec robot;
+  robot.links = {base_link(), x_joint(0, V::Zero(), 1.0, V(0, 0.15, 0), 5.0)};
+  bridge::WorldSettings settings;
+  settings.table = false;
+  simbody::Simulation world(robot, {}, settings);
+  world.reset(Eigen::VectorXd::Zero(1), {});
+  world.set_joint_target(0, 0.5);
+  world.step_to(0.1);
+  // a servo gain that is not a number: the torque and so the state stop being numbers
+  world.set_servo_gains(0, simbody::ServoGains{std::nan(""), 1.0});
+  bool failed = false;
+  try {
+    world.step_to(0.2);
+  } catch (const simbody::SimulationFailure& e) {
+    failed = true;
+    CHECK(e.time() >= 0.1);
+    CHECK(e.time() <= 0.2);
+    CHECK(!e.why().empty());
+    CHECK(std::string(e.what()).find("the simulation failed at t = ") == 0);
+  }
+  CHECK(failed);
+}

@@ -62,7 +62,21 @@ void Simulation::set_table(bool on) { world_->set_table(on); }
 bool Simulation::gravity() const { return world_->gravity(); }
 bool Simulation::table() const { return world_->table(); }
 
-int Simulation::step_to(double t_end) { return world_->step_to(t_end); }
+SimulationFailure::SimulationFailure(double t, const std::string& why)
+    : std::runtime_error("the simulation failed at t = " + std::to_string(t) + " s: " + why), t_(t), why_(why) {}
+
+int Simulation::step_to(double t_end) {
+  int steps = 0;
+  try {
+    steps = world_->step_to(t_end);
+  } catch (const std::exception& e) {  // CPodes gave up, no progress, a Simbody exception
+    throw SimulationFailure(world_->time(), e.what());
+  }
+  const bridge::Pose X_WO = world_->object_pose();
+  if (!world_->q().allFinite() || !X_WO.p.allFinite() || !X_WO.R.allFinite())
+    throw SimulationFailure(world_->time(), "the state is no longer finite");
+  return steps;
+}
 double Simulation::time() const { return world_->time(); }
 
 Eigen::VectorXd Simulation::q() const { return world_->q(); }

@@ -17,6 +17,8 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "wbgrasp/concepts/geometry.hpp"
@@ -99,6 +101,22 @@ using SimulationStatistics = bridge::SimulationStatistics;
 /// The robot, one object, the table and any fixtures as one Simbody system with its integrator.
 /// A System/State pair behind one handle: const members read the current state; reset, the
 /// switches and step_to change it.
+/// A simulation that cannot go on: the integrator gave up or made no progress, Simbody refused a
+/// state, or the state is no longer finite. A run's outcome with its reason (the tool exits 1),
+/// not an internal error: physics that diverges on an object that passed validation is a result.
+class SimulationFailure : public std::runtime_error {
+ public:
+  SimulationFailure(double t, const std::string& why);
+  /// s, the simulated time the simulation stopped at
+  [[nodiscard]] double time() const { return t_; }
+  /// the reason, without the time
+  [[nodiscard]] const std::string& why() const { return why_; }
+
+ private:
+  double t_;
+  std::string why_;
+};
+
 class Simulation {
  public:
   /// Builds the system. Throws std::invalid_argument for a malformed robot or object.
@@ -120,7 +138,8 @@ class Simulation {
   [[nodiscard]] bool gravity() const;
   [[nodiscard]] bool table() const;
 
-  /// Integrates until time t_end (s); returns the integrator steps taken.
+  /// Integrates until time t_end (s); returns the integrator steps taken. Throws SimulationFailure
+  /// when the simulation cannot go on (the world stays at its last accepted state).
   int step_to(double t_end);
   [[nodiscard]] double time() const;
 
