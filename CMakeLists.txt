@@ -9,6 +9,7 @@ endif()
 option(WBGRASP_BUILD_TESTS "Build the doctest suite" ${_wbgrasp_top})
 option(WBGRASP_BUILD_EXAMPLES "Build the wbgrasp tool and the examples" ${_wbgrasp_top})
 option(WBGRASP_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
+option(WBGRASP_BUILD_FUZZERS "Build the libFuzzer targets of the file formats (clang only; scripts/fuzz.sh)" OFF)
 option(WBGRASP_BUILD_SIMBODY "Build the Simbody adapter" ON)
 option(WBGRASP_INSTALL "Generate install rules" ${_wbgrasp_top})
 
@@ -61,6 +62,13 @@ endif()
 
 if(WBGRASP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+if(WBGRASP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WBGRASP_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- install and package ---------------------------------------------------------------------

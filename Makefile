@@ -1,9 +1,10 @@
 # Thin wrapper over CMake presets. The two commands of the README:
 #   make demo   installs dependencies, builds (Release, build/bin/wbgrasp) and runs the main job
 #   make test   installs dependencies, builds and runs the default test suite
-.PHONY: deps demo test test-all build asan bench install consumer clean
+.PHONY: deps demo test test-all build asan bench fuzz install consumer clean
 
 JOBS ?= 2
+FUZZ_SECONDS ?= 15
 DEMO_DIR ?= build/demo
 
 deps:
@@ -26,6 +27,9 @@ asan: deps
 	cmake --preset asan-ubsan
 	cmake --build --preset asan-ubsan -j $(JOBS)
 	ctest --preset asan-ubsan -LE "slow|physics-long|learning-long|robustness-long"
+
+fuzz:
+	scripts/fuzz.sh $(FUZZ_SECONDS)
 
 bench:
 	scripts/install-deps.sh --bench

@@ -3,6 +3,7 @@
 # are skipped, and apt-get runs only when something is missing. Run as root (or with sudo).
 #   scripts/install-deps.sh            build, test and run
 #   scripts/install-deps.sh --bench    also Google Benchmark
+#   scripts/install-deps.sh --fuzz     also clang and its libFuzzer runtime (scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -14,6 +15,7 @@ packages=(
   xvfb xauth xdotool x11-utils libgl1-mesa-dri
 )
 if [[ "${1:-}" == "--bench" ]]; then packages+=(libbenchmark-dev); fi
+if [[ "${1:-}" == "--fuzz" ]]; then packages+=(clang libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

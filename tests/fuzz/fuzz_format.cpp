@@ -1,0 +1,83 @@
+// A libFuzzer target for one of the tool's file formats, chosen at compile time by
+// WBGRASP_FUZZ_FORMAT (tests/fuzz/CMakeLists.txt builds one executable per format). Arbitrary bytes
+// go to the format's parser, which must return a value or an Error, never crash, hang or trip a
+// sanitizer. Where the format has a writer, what parses must also write, and the written text must
+// parse back and write again to the same text (the writers' round trip; for streams only the
+// reading back, see below).
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "wbgrasp/io/adaptation_json.hpp"
+#include "wbgrasp/io/database_json.hpp"
+#include "wbgrasp/io/object_json.hpp"
+#include "wbgrasp/io/robot_json.hpp"
+#include "wbgrasp/io/robot_urdf.hpp"
+#include "wbgrasp/io/sequence_json.hpp"
+#include "wbgrasp/io/stream_json.hpp"
+
+namespace {
+
+using namespace wbgrasp;
+
+/// The writer's round trip: written, read back and written again to the same text.
+template <class Parse, class Format>
+void round_trip(const auto& value, Parse&& parse, Format&& format) {
+  const auto text = format(value);
+  const std::string written = [&] {
+    if constexpr (requires { text.ok(); }) {
+      if (!text) std::abort();  // what parses breaks no rule, so it writes
+      return text.value();
+    } else {
+      return std::string(text);
+    }
+  }();
+  const auto again = parse(written);
+  if (!again) std::abort();
+  const auto rewritten = format(again.value());
+  if constexpr (requires { rewritten.ok(); }) {
+    if (!rewritten || rewritten.value() != written) std::abort();
+  } else {
+    if (std::string(rewritten) != written) std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+#if WBGRASP_FUZZ_FORMAT == 1
+  auto parse = [](std::string_view t) { return io::parse_object(t, "fuzz.json"); };
+  if (auto m = parse(text)) round_trip(m.value(), parse, [](const ObjectModel& x) { return io::format_object(x); });
+#elif WBGRASP_FUZZ_FORMAT == 2
+  // Streams keep a palm orientation as a rotation, written back as roll, pitch, yaw: rpy -> R -> rpy
+  // is not exact, so a written stream may differ from its rewrite in the last bits of an angle (the
+  // seed 6-over-shoulder-log: 105 -> 104.99999999999999 -> 104.99999999999997). What it writes must
+  // read back; the text need not be a fixed point (yet).
+  if (auto s = io::parse_stream(text, "fuzz.stream.json"))
+    if (!io::parse_stream(io::format_stream(s.value()), "written.stream.json")) std::abort();
+#elif WBGRASP_FUZZ_FORMAT == 3
+  auto parse = [](std::string_view t) { return io::parse_sequence(t, "fuzz.sequence.json"); };
+  if (auto s = parse(text)) round_trip(s.value(), parse, [](const GraspSequence& x) { return io::format_sequence(x); });
+#elif WBGRASP_FUZZ_FORMAT == 4
+  auto parse = [](std::string_view t) { return io::parse_robot(t, "fuzz.robot.json"); };
+  if (auto r = parse(text)) round_trip(r.value(), parse, [](const RobotModel& x) { return io::format_robot(x); });
+#elif WBGRASP_FUZZ_FORMAT == 5
+  auto parse = [](std::string_view t) { return io::parse_database_manifest(t, "fuzz.database.json"); };
+  if (auto d = parse(text))
+    round_trip(d.value(), parse, [](const io::DatabaseManifest& x) { return io::format_database_manifest(x); });
+#elif WBGRASP_FUZZ_FORMAT == 6
+  (void)io::parse_labels(text, "fuzz.labels.json", "/nonexistent");
+#elif WBGRASP_FUZZ_FORMAT == 7
+  auto parse = [](std::string_view t) { return io::parse_coefficients(t, "fuzz.coefficients.json"); };
+  if (auto c = parse(text))
+    round_trip(c.value(), parse, [](const io::CoefficientsFile& x) { return io::format_coefficients(x); });
+#elif WBGRASP_FUZZ_FORMAT == 8
+  (void)io::parse_xml(text, "fuzz.urdf");
+#else
+#error "WBGRASP_FUZZ_FORMAT must be 1 to 8"
+#endif
+  return 0;
+}
