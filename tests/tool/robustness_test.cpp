@@ -14,7 +14,7 @@
 
 using namespace wbgrasp::test;
 
-TEST_CASE("robustness: 1000 random objects through object info, select and adapt, no internal error or hang" *
+TEST_CASE("robustness: 1000 random objects through object info and select and adapt with no internal error or hang" *
           doctest::test_suite("robustness-long")) {
   TempDir t;
   const Run g = run(t.path, {"object", "random", "--count", "1000", "--seed", "2027", "--out", (t.path / "r").string()});
