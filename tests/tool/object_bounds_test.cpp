@@ -17,23 +17,26 @@ namespace {
 
 struct Case {
   std::string what;
-  std::string primitives;                       ///< the JSON list
-  std::string pose;  ///< the JSON object; empty: at x 0, y 0.4
+  std::string primitives;  ///< the JSON list
+  std::string pose;        ///< the JSON object; empty: at x 0, y 0.4
   std::string density = "267";
   std::string field;  ///< the refused field's path; empty: accepted
 };
 
 std::string object_text(const Case& c) {
   const std::string pose = c.pose.empty() ? R"({"position": [0, 0.4]})" : c.pose;
-  return R"({"name": "bounds", "primitives": )" + c.primitives + R"(, "pose": )" + pose +
-         R"(, "density": )" + c.density + "}";
+  return R"({"name": "bounds", "primitives": )" + c.primitives + R"(, "pose": )" + pose + R"(, "density": )" +
+         c.density + "}";
 }
 
 const std::vector<Case> cases{
     // the three of the mutation run
     {"a box 1e-320 m thick", R"([{"shape": "box", "size": [0.1, 0.1, 1e-320]}])", {}, "267", "primitives[0].size[2]"},
     {"a box 1e9 m long", R"([{"shape": "box", "size": [1e9, 0.1, 0.1]}])", {}, "267", "primitives[0].size[0]"},
-    {"a cylinder 1e308 m long", R"([{"shape": "cylinder", "radius": 0.02, "length": 1e308}])", {}, "267",
+    {"a cylinder 1e308 m long",
+     R"([{"shape": "cylinder", "radius": 0.02, "length": 1e308}])",
+     {},
+     "267",
      "primitives[0].length"},
     // a box edge at 1 mm
     {"a card 1.1 mm thick", R"([{"shape": "box", "size": [0.1, 0.1, 0.0011]}])", {}, "267", ""},
@@ -49,10 +52,16 @@ const std::vector<Case> cases{
     {"a rod 1.21 m long", R"([{"shape": "cylinder", "radius": 0.02, "length": 1.21}])",
      R"({"position": [0, 0.4], "rpy_deg": [0, 90, 0]})", "267", "primitives[0].length"},
     // the stack's height at 1.2 m
-    {"two boxes 1.19 m tall", R"([{"shape": "box", "size": [0.2, 0.2, 0.59]}, {"shape": "box", "size": [0.2, 0.2, 0.6]}])",
-     {}, "267", ""},
-    {"two boxes 1.21 m tall", R"([{"shape": "box", "size": [0.2, 0.2, 0.61]}, {"shape": "box", "size": [0.2, 0.2, 0.6]}])",
-     {}, "267", "primitives"},
+    {"two boxes 1.19 m tall",
+     R"([{"shape": "box", "size": [0.2, 0.2, 0.59]}, {"shape": "box", "size": [0.2, 0.2, 0.6]}])",
+     {},
+     "267",
+     ""},
+    {"two boxes 1.21 m tall",
+     R"([{"shape": "box", "size": [0.2, 0.2, 0.61]}, {"shape": "box", "size": [0.2, 0.2, 0.6]}])",
+     {},
+     "267",
+     "primitives"},
     // density at 1 and 25,000 kg/m^3
     {"a box at 1 kg/m^3", R"([{"shape": "box", "size": [0.2, 0.2, 0.2]}])", {}, "1", ""},
     {"a box at 0.999 kg/m^3", R"([{"shape": "box", "size": [0.2, 0.2, 0.2]}])", {}, "0.999", "density"},
@@ -64,7 +73,8 @@ const std::vector<Case> cases{
     {"a 0.501 g cube", R"([{"shape": "box", "size": [0.01, 0.01, 0.01]}])", {}, "501", ""},
     {"a 0.499 g cube", R"([{"shape": "box", "size": [0.01, 0.01, 0.01]}])", {}, "499", "density"},
     // the centre of mass over the table top (x within 0.6 m of the mid-line, y from 0 to 0.8 m)
-    {"a ball near the side edge", R"([{"shape": "sphere", "radius": 0.03}])", R"({"position": [0.56, 0.4]})", "267", ""},
+    {"a ball near the side edge", R"([{"shape": "sphere", "radius": 0.03}])", R"({"position": [0.56, 0.4]})", "267",
+     ""},
     {"a ball past the side edge", R"([{"shape": "sphere", "radius": 0.03}])", R"({"position": [0.61, 0.4]})", "267",
      "pose.position[0]"},
     {"a ball near the far edge", R"([{"shape": "sphere", "radius": 0.03}])", R"({"position": [0, 0.76]})", "267", ""},

@@ -17,7 +17,8 @@ using namespace wbgrasp::test;
 TEST_CASE("robustness: 1000 random objects through object info and select and adapt with no internal error or hang" *
           doctest::test_suite("robustness-long")) {
   TempDir t;
-  const Run g = run(t.path, {"object", "random", "--count", "1000", "--seed", "2027", "--out", (t.path / "r").string()});
+  const Run g =
+      run(t.path, {"object", "random", "--count", "1000", "--seed", "2027", "--out", (t.path / "r").string()});
   REQUIRE_MESSAGE(g.code == 0, g.err);
   const std::vector<std::string> names = entries(t.path / "r");
   REQUIRE(names.size() == 1000);
