@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <numbers>
 #include <string>
 #include <string_view>
 
@@ -43,108 +42,109 @@ struct ObjectBounds {
 
 namespace detail {
 
-/// m^3 of one primitive.
-inline double primitive_volume(const Primitive& p) {
-  if (const auto* s = std::get_if<Sphere>(&p)) return 4.0 / 3.0 * std::numbers::pi * s->radius * s->radius * s->radius;
-  if (const auto* c = std::get_if<Cylinder>(&p)) return std::numbers::pi * c->radius * c->radius * 2 * c->half_length;
-  const auto& b = std::get<Box>(p);
-  return 8 * b.half_extents[0] * b.half_extents[1] * b.half_extents[2];
+/// "<path>: <rule>, got <value>".
+inline std::string got_value(const std::string& path, std::string_view rule, double v) {
+  return path + ": " + std::string(rule) + ", got " + format_number(v);
 }
 
-/// m, a primitive's extent along the model z axis (the axis its object stacks primitives along).
-inline double primitive_height(const Primitive& p) {
-  if (const auto* s = std::get_if<Sphere>(&p)) return 2 * s->radius;
-  if (const auto* c = std::get_if<Cylinder>(&p)) return 2 * c->half_length;
-  return 2 * std::get<Box>(p).half_extents[2];
+/// A bound as people write it ("0.0005", "25000").
+inline std::string bound_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return std::string(b);
+}
+
+/// Empty if v is finite and within [lo, hi] (unit: for the message), else the problem.
+inline std::string within_problem(const std::string& path, double v, double lo, double hi, std::string_view unit) {
+  if (!std::isfinite(v)) return got_value(path, "must be a finite number", v);
+  if (!(v >= lo && v <= hi))
+    return got_value(path, "must be from " + bound_text(lo) + " to " + bound_text(hi) + " " + std::string(unit), v);
+  return {};
+}
+
+/// The first dimension of primitive `i` outside ObjectBounds; a radius is checked as the diameter
+/// it gives and reported as the file's radius.
+inline std::string primitive_problem(const Primitive& primitive, std::size_t i) {
+  const std::string at = index_path("primitives", i);
+  auto dimension = [](const std::string& path, double v) {
+    return within_problem(path, v, ObjectBounds::min_dimension, ObjectBounds::max_dimension, "m");
+  };
+  auto radius = [](const std::string& path, double r) {
+    return within_problem(path, r, ObjectBounds::min_dimension / 2, ObjectBounds::max_dimension / 2, "m");
+  };
+  if (const auto* s = std::get_if<Sphere>(&primitive)) return radius(at + ".radius", s->radius);
+  if (const auto* c = std::get_if<Cylinder>(&primitive)) {
+    std::string p = radius(at + ".radius", c->radius);
+    return p.empty() ? dimension(at + ".length", 2 * c->half_length) : p;
+  }
+  const auto& b = std::get<Box>(primitive);
+  for (int k = 0; k < 3; ++k)
+    if (std::string p = dimension(index_path(at + ".size", k), 2 * b.half_extents[k]); !p.empty()) return p;
+  return {};
+}
+
+/// The stack's height against ObjectBounds::max_extent (every primitive's width is within
+/// max_dimension == max_extent already).
+inline std::string height_problem(const ObjectModel& m) {
+  double height = 0;
+  for (const Primitive& p : m.primitives) height += 2 * primitive_axial_half_length(p);
+  if (height > ObjectBounds::max_extent)
+    return got_value(
+        "primitives",
+        "stacked along the model z axis, must be at most " + bound_text(ObjectBounds::max_extent) + " m tall", height);
+  return {};
+}
+
+/// The density, and the mass it gives, against ObjectBounds.
+inline std::string density_problem(const ObjectModel& m) {
+  if (std::string p =
+          within_problem("density", m.density, ObjectBounds::min_density, ObjectBounds::max_density, "kg/m^3");
+      !p.empty())
+    return p;
+  double volume_m3 = 0;
+  for (const Primitive& p : m.primitives) volume_m3 += std::visit([](const auto& s) { return volume(s); }, p);
+  const double mass = m.density * volume_m3;
+  if (!(mass >= ObjectBounds::min_mass && mass <= ObjectBounds::max_mass))
+    return got_value("density",
+                     "times the volume " + format_number(volume_m3) + " m^3 must give a mass from " +
+                         bound_text(ObjectBounds::min_mass) + " to " + bound_text(ObjectBounds::max_mass) + " kg",
+                     mass);
+  return {};
+}
+
+/// The pose: finite, the centre of mass over the default table top.
+inline std::string pose_problem(const TablePlacement& placement) {
+  const Table table;
+  for (int k = 0; k < 2; ++k)
+    if (!std::isfinite(placement.position_xy[k]))
+      return got_value(index_path("pose.position", k), "must be a finite number", placement.position_xy[k]);
+  const std::string_view over = "m (the centre of mass over the table top)";
+  if (std::string p =
+          within_problem("pose.position[0]", placement.position_xy[0], -table.half_width, table.half_width, over);
+      !p.empty())
+    return p;
+  if (std::string p = within_problem("pose.position[1]", placement.position_xy[1], 0, table.depth, over); !p.empty())
+    return p;
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(placement.rpy[k]))
+      return got_value(index_path("pose.rpy_deg", k), "must be a finite number", rad_to_deg(placement.rpy[k]));
+  return {};
 }
 
 /// The first broken value rule of the object format in m, as "<path>: <problem>, got <value>"
 /// with the path of the file it would be written to; empty if m is valid.
 inline std::string first_object_problem(const ObjectModel& m) {
-  auto got = [](const std::string& path, std::string_view rule, double v) {
-    return path + ": " + std::string(rule) + ", got " + format_number(v);
-  };
-  // a bound as people write it ("0.0005", "25000")
-  auto bound = [](double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", v);
-    return std::string(b);
-  };
-  // a number finite and within [lo, hi] (unit: for the message)
-  auto within = [&](const std::string& path, double v, double lo, double hi, std::string_view unit) -> std::string {
-    if (!std::isfinite(v)) return got(path, "must be a finite number", v);
-    if (!(v >= lo && v <= hi))
-      return got(path, "must be from " + bound(lo) + " to " + bound(hi) + " " + std::string(unit), v);
-    return {};
-  };
-  auto dimension = [&](const std::string& path, double v) {
-    return within(path, v, ObjectBounds::min_dimension, ObjectBounds::max_dimension, "m");
-  };
-  auto finite = [&](const std::string& path, double v) -> std::string {
-    return std::isfinite(v) ? std::string() : got(path, "must be a finite number", v);
-  };
   auto utf8 = [](const std::string& path, const std::string& s) -> std::string {
     return is_valid_utf8(s) ? std::string() : path + ": must be valid UTF-8";
   };
-
   if (m.name.empty()) return "name: must not be empty, got \"\"";
   if (auto p = utf8("name", m.name); !p.empty()) return p;
   if (m.primitives.empty()) return "primitives: must not be empty, got []";
-  for (std::size_t i = 0; i < m.primitives.size(); ++i) {
-    const std::string at = index_path("primitives", i);
-    std::string p;
-    // a radius is checked as the diameter it gives, and reported as the file's radius
-    auto radius = [&](const std::string& path, double r) -> std::string {
-      if (!std::isfinite(r)) return got(path, "must be a finite number", r);
-      if (!(2 * r >= ObjectBounds::min_dimension && 2 * r <= ObjectBounds::max_dimension))
-        return got(path,
-                   "must be from " + bound(ObjectBounds::min_dimension / 2) + " to " +
-                       bound(ObjectBounds::max_dimension / 2) + " m",
-                   r);
-      return {};
-    };
-    if (const auto* s = std::get_if<Sphere>(&m.primitives[i])) {
-      p = radius(at + ".radius", s->radius);
-    } else if (const auto* c = std::get_if<Cylinder>(&m.primitives[i])) {
-      p = radius(at + ".radius", c->radius);
-      if (p.empty()) p = dimension(at + ".length", 2 * c->half_length);
-    } else {
-      const auto& b = std::get<Box>(m.primitives[i]);
-      for (int k = 0; k < 3 && p.empty(); ++k) p = dimension(index_path(at + ".size", k), 2 * b.half_extents[k]);
-    }
-    if (!p.empty()) return p;
-  }
-  // the widest primitive is within max_dimension (== max_extent); the stack's height may not be
-  double height = 0, volume = 0;
-  for (const Primitive& p : m.primitives) {
-    height += primitive_height(p);
-    volume += primitive_volume(p);
-  }
-  if (height > ObjectBounds::max_extent)
-    return got("primitives",
-               "stacked along the model z axis, must be at most " + bound(ObjectBounds::max_extent) + " m tall",
-               height);
-  const Table table;
-  for (int k = 0; k < 2; ++k)
-    if (auto p = finite(index_path("pose.position", k), m.placement.position_xy[k]); !p.empty()) return p;
-  if (auto p = within("pose.position[0]", m.placement.position_xy[0], -table.half_width, table.half_width,
-                      "m (the centre of mass over the table top)");
-      !p.empty())
-    return p;
-  if (auto p = within("pose.position[1]", m.placement.position_xy[1], 0, table.depth,
-                      "m (the centre of mass over the table top)");
-      !p.empty())
-    return p;
-  for (int k = 0; k < 3; ++k)
-    if (auto p = finite(index_path("pose.rpy_deg", k), rad_to_deg(m.placement.rpy[k])); !p.empty()) return p;
-  if (auto p = within("density", m.density, ObjectBounds::min_density, ObjectBounds::max_density, "kg/m^3"); !p.empty())
-    return p;
-  const double mass = m.density * volume;
-  if (!(mass >= ObjectBounds::min_mass && mass <= ObjectBounds::max_mass))
-    return got("density",
-               "times the volume " + format_number(volume) + " m^3 must give a mass from " +
-                   bound(ObjectBounds::min_mass) + " to " + bound(ObjectBounds::max_mass) + " kg",
-               mass);
+  for (std::size_t i = 0; i < m.primitives.size(); ++i)
+    if (std::string p = primitive_problem(m.primitives[i], i); !p.empty()) return p;
+  if (std::string p = height_problem(m); !p.empty()) return p;
+  if (std::string p = pose_problem(m.placement); !p.empty()) return p;
+  if (std::string p = density_problem(m); !p.empty()) return p;
   for (std::size_t i = 0; i < m.intended_templates.size(); ++i) {
     const int t = m.intended_templates[i];
     const std::string at = index_path("intended_templates", i);
