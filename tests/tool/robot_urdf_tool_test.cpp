@@ -77,9 +77,11 @@ TEST_CASE("--robot humanoid.urdf: object info, world settle and demo record run 
   CHECK(su.code == sj.code);
   CHECK(su.code != 2);
   const nlohmann::json ju = nlohmann::json::parse(su.out), jj = nlohmann::json::parse(sj.out);
-  for (int k = 0; k < 3; ++k)  // the two descriptions simulate alike
+  // the two descriptions simulate alike: the URDF's rounded numbers differ in the last digits, which
+  // the integrator carries on (its absolute tolerance is 1e-4); measured 4e-9 m apart
+  for (int k = 0; k < 3; ++k)
     CHECK(std::abs(ju["final_pose"]["position_m"][k].get<double>() - jj["final_pose"]["position_m"][k].get<double>()) <
-          1e-9);
+          1e-7);
 
   const fs::path seq = t.path / "hover.sequence.json";
   const Run rec = run(t.path, {"demo", "record", (t.path / "hover.json").string(), "--object",

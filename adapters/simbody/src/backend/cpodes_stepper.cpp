@@ -88,7 +88,8 @@ void CPodesStepper::initialize(const State& s) {
                     settings_.accuracy, &absolute) != CPodes::Success)
     throw std::runtime_error("CPodesStepper: CPodes did not initialize at t = " + std::to_string(state_.getTime()));
   cpodes_->lapackDense(ny);
-  cpodes_->setNonlinConvCoef(0.01);  // Simbody's choice; with 0.1 (CVODE's) the grasp tests slip
+  cpodes_->setNonlinConvCoef(settings_.newton_coefficient);
+  cpodes_->setMaxNonlinIters(settings_.newton_iterations);
   cpodes_->setMaxNumSteps(settings_.internal_step_limit);
   if (settings_.max_step > 0) cpodes_->setMaxStep(settings_.max_step);
   cpodes_->projDefine();

@@ -30,14 +30,18 @@ struct StepperCounts {
   long evaluations = 0;           ///< realizations to Acceleration (trial states and accepted states)
 };
 
-/// CPodes BDF/Newton on one Simbody system, dense LAPACK Jacobian, Simbody's Newton convergence
-/// coefficient (0.01), the system's q projection (unit quaternions) after every step.
+/// CPodes BDF/Newton on one Simbody system, dense LAPACK Jacobian, the system's q projection (unit
+/// quaternions) after every step. A Newton iteration that has not converged within
+/// Settings::newton_iterations on an old Jacobian makes CPodes build a new one (one evaluation per
+/// state variable).
 class CPodesStepper {
  public:
   struct Settings {
     double accuracy = 1e-3;  ///< relative tolerance; the absolute one is a tenth of it
     int internal_step_limit = 100000000;
     double max_step = 0;  ///< s; 0: no limit
+    int newton_iterations = 3;         ///< per step, before a convergence failure (CPodes' default 3)
+    double newton_coefficient = 0.01;  ///< CPodes' Newton convergence coefficient (Simbody's 0.01)
     /// Step freely and interpolate back to report times (true), or stop at each (false); see
     /// WorldSettings::interpolate_reports.
     bool interpolate = true;

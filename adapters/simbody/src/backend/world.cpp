@@ -469,6 +469,8 @@ struct SimulationBackend::Impl {
     cs.accuracy = settings.accuracy;
     cs.internal_step_limit = settings.internal_step_limit;
     cs.max_step = settings.max_step;
+    cs.newton_iterations = settings.newton_iterations;
+    cs.newton_coefficient = settings.newton_coefficient;
     cs.interpolate = settings.interpolate_reports;
     // every internal step comes back to step_to, which samples the contacts of the state there
     // (realized already); a step past the report time is interpolated back to it first

@@ -194,6 +194,18 @@ struct WorldSettings {
   /// s, the integrator's longest step (0: none). At rest CPodes' steps grow without bound, and a
   /// contact that starts within a step of seconds is met late and deep.
   double max_step = 0.01;
+  /// CPodes' Newton iteration: at most this many iterations per step on the Jacobian it has, then a
+  /// new Jacobian (one evaluation per state variable, about 110 on the humanoid), and the
+  /// convergence coefficient of its test. CPodes' default 3 iterations built a new Jacobian every
+  /// 7 steps on the under-arm replay. With more iterations a slowly converging one passes the
+  /// test sooner, so the coefficient is tighter than Simbody's 0.01 (10 with 0.01 left 4 of the
+  /// 100 random objects of seed 1 with velocity spikes of up to 1.8 mm/s at rest; 10 with 0.003
+  /// none above 0.03 mm/s, 3 with 0.01 one at 0.14 mm/s). Measured (bench_world, evaluations, 3
+  /// and 0.01 against 10 and 0.003): template replays 1-7 18.4k/13.0k, 26.0k/27.3k, 29.6k/24.8k,
+  /// 16.9k/15.4k, 14.3k/9.5k, 39.6k/30.4k, 103.3k/58.8k (Jacobians 683/222 on the last); the hand
+  /// closing on a cylinder 16.0k/13.4k. 4, 5, 6 and 8 iterations were each worse on some replays.
+  int newton_iterations = 10;
+  double newton_coefficient = 0.003;
   /// true: CPodes steps freely and a report time it passed (step_to's end, a grasp controller's
   /// sampling instant) gets a state interpolated back there; a continuous target change made then
   /// takes effect from the integrator's own time, up to one step later. false: it stops at every
