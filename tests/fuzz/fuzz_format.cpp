@@ -2,8 +2,7 @@
 // WBGRASP_FUZZ_FORMAT (tests/fuzz/CMakeLists.txt builds one executable per format). Arbitrary bytes
 // go to the format's parser, which must return a value or an Error, never crash, hang or trip a
 // sanitizer. Where the format has a writer, what parses must also write, and the written text must
-// parse back and write again to the same text (the writers' round trip; for streams only the
-// reading back, see below).
+// parse back and write again to the same text (the writers' round trip).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -52,12 +51,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto parse = [](std::string_view t) { return io::parse_object(t, "fuzz.json"); };
   if (auto m = parse(text)) round_trip(m.value(), parse, [](const ObjectModel& x) { return io::format_object(x); });
 #elif WBGRASP_FUZZ_FORMAT == 2
-  // Streams keep a palm orientation as a rotation, written back as roll, pitch, yaw: rpy -> R -> rpy
-  // is not exact, so a written stream may differ from its rewrite in the last bits of an angle (the
-  // seed 6-over-shoulder-log: 105 -> 104.99999999999999 -> 104.99999999999997). What it writes must
-  // read back; the text need not be a fixed point (yet).
-  if (auto s = io::parse_stream(text, "fuzz.stream.json"))
-    if (!io::parse_stream(io::format_stream(s.value()), "written.stream.json")) std::abort();
+  // A palm orientation read from a file is written back as the file's angles (StreamArm::palm_rpy_deg),
+  // so the stream's text is a fixed point like the others' (it was not, when the angles were
+  // rpy -> R -> rpy: 105 -> 104.99999999999999 -> 104.99999999999997).
+  auto parse = [](std::string_view t) { return io::parse_stream(t, "fuzz.stream.json"); };
+  if (auto s = parse(text))
+    round_trip(s.value(), parse, [](const DemonstrationStream& x) { return io::format_stream(x); });
 #elif WBGRASP_FUZZ_FORMAT == 3
   auto parse = [](std::string_view t) { return io::parse_sequence(t, "fuzz.sequence.json"); };
   if (auto s = parse(text)) round_trip(s.value(), parse, [](const GraspSequence& x) { return io::format_sequence(x); });

@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "wbgrasp/concepts/world.hpp"
 #include "wbgrasp/concepts/body_part.hpp"
+#include "wbgrasp/concepts/world.hpp"
 
 namespace wbgrasp {
 
@@ -35,19 +35,21 @@ namespace wbgrasp {
 struct StreamArm {
   std::optional<Vec3<double>> palm;              ///< palm point target, world, m
   std::optional<Mat3<double>> palm_orientation;  ///< palm link frame target R_WP
-  std::optional<Vec3<double>> elbow;             ///< elbow point target, world, m
+  /// The roll, pitch and yaw (deg) palm_orientation was read from, if it was read from a file:
+  /// the writer writes them back while palm_orientation is still their rotation, so a stream file
+  /// reads and writes back to the same text (rpy -> R -> rpy is not exact). Not a target itself.
+  std::optional<Vec3<double>> palm_rpy_deg;
+  std::optional<Vec3<double>> elbow;  ///< elbow point target, world, m
   std::optional<Preshape> preshape;
   std::optional<bool> grasp;
   std::optional<GraspForce> force;
-  [[nodiscard]] bool empty() const {
-    return !palm && !palm_orientation && !elbow && !preshape && !grasp && !force;
-  }
+  [[nodiscard]] bool empty() const { return !palm && !palm_orientation && !elbow && !preshape && !grasp && !force; }
 };
 
 /// One time-stamped sample of the trackers and switches.
 struct StreamSample {
-  double time = 0;              ///< s from the start of the demonstration, non-decreasing
-  std::array<StreamArm, 2> arm; ///< indexed by index_of(Side)
+  double time = 0;               ///< s from the start of the demonstration, non-decreasing
+  std::array<StreamArm, 2> arm;  ///< indexed by index_of(Side)
 };
 
 /// A whole demonstration: the samples and when it ends.
@@ -73,13 +75,14 @@ namespace detail {
 
 /// The two samples giving `field` around t (indices), for linear interpolation; nullopt if none gives it.
 template <class Get>
-std::optional<std::pair<std::size_t, std::size_t>> bracket(const DemonstrationStream& s, Side side, double t,
-                                                           Get get) {
+std::optional<std::pair<std::size_t, std::size_t>> bracket(const DemonstrationStream& s, Side side, double t, Get get) {
   std::optional<std::size_t> before, after;
   for (std::size_t i = 0; i < s.samples.size(); ++i) {
     if (!get(s.samples[i].arm[index_of(side)])) continue;
-    if (s.samples[i].time <= t) before = i;
-    else if (!after) after = i;
+    if (s.samples[i].time <= t)
+      before = i;
+    else if (!after)
+      after = i;
   }
   if (!before && !after) return std::nullopt;
   if (!before) return std::pair{*after, *after};

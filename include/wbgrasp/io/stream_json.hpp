@@ -18,12 +18,15 @@
 //
 // Required: "format", "version" (1), "name", "samples" (at least one). Optional: "template" (a
 // template id 1..7), "description", "end_time" (s, at least the last sample's t; default the last
-// t plus 0.5 s). Times are at most max_stream_seconds and positions within max_stream_reach of
-// the world origin. Unknown keys and keys given twice are errors.
+// t plus 0.5 s). Times are at most max_stream_seconds, positions within max_stream_reach of
+// the world origin and palm angles within +-max_stream_angle_deg. Unknown keys and keys given twice
+// are errors.
 //
 // Reading returns the stream or an Error naming the file, the JSON path and the bad value
 // (`palm-top.json: samples[3].t: must not be before the previous sample (2.5 s), got 2.4`).
-// Writing is deterministic and atomic.
+// Writing is deterministic and atomic. A palm orientation read from a file is written back as the
+// file's angles while it is unchanged (StreamArm::palm_rpy_deg), so read -> write is a fixed point
+// of the text after the first write.
 #pragma once
 
 #include <cmath>
@@ -42,9 +45,10 @@
 namespace wbgrasp::io {
 
 inline constexpr std::string_view stream_format_name = "wbgrasp-demonstration-stream";
-inline constexpr double max_stream_seconds = 600;   ///< s: a replay never runs longer
-inline constexpr double max_stream_reach = 5;       ///< m: targets farther from the origin are typos
-inline constexpr double default_stream_tail = 0.5;  ///< s after the last sample when end_time is absent
+inline constexpr double max_stream_seconds = 600;    ///< s: a replay never runs longer
+inline constexpr double max_stream_reach = 5;        ///< m: targets farther from the origin are typos
+inline constexpr double default_stream_tail = 0.5;   ///< s after the last sample when end_time is absent
+inline constexpr double max_stream_angle_deg = 360;  ///< deg: a palm roll, pitch or yaw beyond is a typo
 
 [[nodiscard]] constexpr std::string_view name_of(GraspForce f) { return f == GraspForce::low ? "low" : "high"; }
 
@@ -54,6 +58,11 @@ inline void expect_format(const JsonField& root, std::string_view format) {
   const JsonField f = root.required("format");
   if (f.string() != format) f.fail_expected("\"" + std::string(format) + "\"");
   static_cast<void>(root.required("version").integer(1, 1));
+}
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll) of roll, pitch and yaw in degrees (a sample's palm_rpy_deg).
+inline Mat3<double> palm_rotation_from_degrees(const Vec3<double>& deg) {
+  return rotation_from_rpy(Vec3<double>(deg_to_rad(deg.x()), deg_to_rad(deg.y()), deg_to_rad(deg.z())));
 }
 
 inline Vec3<double> read_point(const JsonField& f, double reach) {
@@ -69,8 +78,13 @@ inline StreamArm read_stream_arm(const JsonField& f) {
   if (auto p = f.optional("palm")) a.palm = read_point(*p, max_stream_reach);
   if (auto r = f.optional("palm_rpy_deg")) {
     const auto v = r->elements("an array of 3 numbers (roll, pitch, yaw)", 3);
-    a.palm_orientation = rotation_from_rpy(
-        Vec3<double>(deg_to_rad(v[0].number()), deg_to_rad(v[1].number()), deg_to_rad(v[2].number())));
+    const Vec3<double> deg(v[0].number(), v[1].number(), v[2].number());
+    for (std::size_t k = 0; k < 3; ++k)
+      if (std::abs(deg[static_cast<Eigen::Index>(k)]) > max_stream_angle_deg)
+        v[k].fail_expected("from -" + format_number(max_stream_angle_deg) + " to " +
+                           format_number(max_stream_angle_deg) + " deg");
+    a.palm_orientation = palm_rotation_from_degrees(deg);
+    a.palm_rpy_deg = deg;
   }
   if (auto e = f.optional("elbow")) a.elbow = read_point(*e, max_stream_reach);
   if (auto p = f.optional("preshape")) {
@@ -134,13 +148,21 @@ inline std::string format_vec_degrees(const Vec3<double>& v) {
   return "[" + format_degrees(v.x()) + ", " + format_degrees(v.y()) + ", " + format_degrees(v.z()) + "]";
 }
 
+/// The degrees to write for an arm's palm orientation: the file's own (palm_rpy_deg) while the
+/// orientation is still exactly their rotation, else roll, pitch and yaw of the rotation.
+inline std::string format_palm_degrees(const StreamArm& a) {
+  if (a.palm_rpy_deg && palm_rotation_from_degrees(*a.palm_rpy_deg) == *a.palm_orientation)
+    return format_vec(*a.palm_rpy_deg);
+  return format_vec_degrees(rpy_from_rotation(*a.palm_orientation));
+}
+
 inline std::string format_stream_arm(const StreamArm& a) {
   std::string s;
   auto add = [&](std::string_view key, const std::string& value) {
     s += (s.empty() ? "" : ", ") + json_string(key) + ": " + value;
   };
   if (a.palm) add("palm", format_vec(*a.palm));
-  if (a.palm_orientation) add("palm_rpy_deg", format_vec_degrees(rpy_from_rotation(*a.palm_orientation)));
+  if (a.palm_orientation) add("palm_rpy_deg", format_palm_degrees(a));
   if (a.elbow) add("elbow", format_vec(*a.elbow));
   if (a.preshape) add("preshape", json_string(name_of(*a.preshape)));
   if (a.grasp) add("grasp", *a.grasp ? "true" : "false");
