@@ -203,12 +203,14 @@ void print_adapt_text(const AdaptRun& r) {
 int run_adapt(const AdaptCommandOptions& opt) {
   const std::optional<ObjectModel> m = read_or_report(io::read_object(opt.object));
   if (!m) return exit_bad_input;
-  const std::optional<TemplateDatabase> db = read_or_report(io::read_database(opt.database));
+  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
+  if (!robot) return exit_bad_input;
+  // the templates' keyframes must have the robot's joint angles
+  const std::optional<TemplateDatabase> db =
+      read_or_report(io::read_database(opt.database, robot->configuration_size()));
   if (!db) return exit_bad_input;
   const std::optional<io::CoefficientsFile> coeffs = read_or_report(io::read_coefficients(opt.coefficients));
   if (!coeffs) return exit_bad_input;
-  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
-  if (!robot) return exit_bad_input;
   const std::optional<AdaptOptions> ao = adapt_options_or_report(opt, *coeffs);
   if (!ao) return exit_bad_input;
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
@@ -264,10 +266,11 @@ void print_leave_one_out(const std::vector<LabelledObject>& objects, const std::
 int run_learn(const LearnCommandOptions& opt) {
   const std::optional<io::LabelsFile> labels = read_or_report(io::read_labels(opt.labels));
   if (!labels) return exit_bad_input;
-  const std::optional<TemplateDatabase> db = read_or_report(io::read_database(opt.database));
-  if (!db) return exit_bad_input;
   const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
   if (!robot) return exit_bad_input;
+  const std::optional<TemplateDatabase> db =
+      read_or_report(io::read_database(opt.database, robot->configuration_size()));
+  if (!db) return exit_bad_input;
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
   std::optional<io::LearningSet> set = read_or_report(io::assemble_learning_set(*labels, opt.labels, *db, *robot));
   if (!set) return exit_bad_input;

@@ -189,8 +189,9 @@ inline CoefficientsFile read_coefficients_document(const JsonField& root) {
     LearningRecord r;
     r.labels = l->required("labels").string();
     r.objects = static_cast<int>(l->required("objects").integer(0, 1 << 30));
-    r.best_acceptable = static_cast<int>(l->required("best_acceptable").integer(0, 1 << 30));
-    r.best_optimal = static_cast<int>(l->required("best_optimal").integer(0, 1 << 30));
+    // best_optimal <= best_acceptable <= objects: an optimal best is also acceptable or optimal
+    r.best_acceptable = static_cast<int>(l->required("best_acceptable").integer(0, r.objects));
+    r.best_optimal = static_cast<int>(l->required("best_optimal").integer(0, r.best_acceptable));
     r.objective = l->required("objective").number();
     r.seed = static_cast<std::uint64_t>(l->required("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
     r.iterations = static_cast<int>(l->required("iterations").integer(0, 1 << 30));

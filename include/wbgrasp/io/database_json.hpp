@@ -34,6 +34,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -204,8 +205,11 @@ inline Result<void> write_database_manifest(const std::filesystem::path& file, c
 /// @param source names the manifest in messages
 /// @return the database (named as the manifest), or an Error "<source>: <path>: <problem>" or
 ///   "<source>: <path>: <the listed file's own message>".
+/// @param configuration_size when given, every template's keyframes must have this many joint
+///   angles (the robot's, check_sequence_robot): "<source>: templates[i]: <file>: keyframes[k].q: ..."
 inline Result<TemplateDatabase> load_database(const DatabaseManifest& m, const std::filesystem::path& base_dir,
-                                              std::string_view source) {
+                                              std::string_view source,
+                                              std::optional<Eigen::Index> configuration_size = std::nullopt) {
   if (Result<void> v = validate_database_manifest(m, source); !v) return v.error();
   std::vector<GraspSequence> templates;
   std::map<int, std::size_t> listed_at;  // template id -> index in "templates"
@@ -214,6 +218,9 @@ inline Result<TemplateDatabase> load_database(const DatabaseManifest& m, const s
     const std::filesystem::path file = detail::listed_path(base_dir, m.templates[i]);
     Result<GraspSequence> s = read_sequence(file);
     if (!s) return Error{located(source, at, s.error().message)};
+    if (configuration_size)
+      if (Result<void> r = check_sequence_robot(s.value(), *configuration_size, file.string()); !r)
+        return Error{located(source, at, r.error().message)};
     if (!s.value().template_id)
       return Error{located(source, at, file.string() + ": template: missing (a template grasp needs its template id)")};
     const int id = *s.value().template_id;
@@ -241,10 +248,12 @@ inline Result<TemplateDatabase> load_database(const DatabaseManifest& m, const s
 }
 
 /// Reads a database file and everything it lists (paths relative to the file's directory).
-inline Result<TemplateDatabase> read_database(const std::filesystem::path& file) {
+/// @param configuration_size when given, the robot's: every template's keyframes must fit it (load_database)
+inline Result<TemplateDatabase> read_database(const std::filesystem::path& file,
+                                              std::optional<Eigen::Index> configuration_size = std::nullopt) {
   Result<DatabaseManifest> m = read_database_manifest(file);
   if (!m) return m.error();
-  return load_database(m.value(), file.parent_path(), file.string());
+  return load_database(m.value(), file.parent_path(), file.string(), configuration_size);
 }
 
 /// Writes a whole database beside `file`: each template's sequence to

@@ -5,8 +5,8 @@
 //
 // The result feeds learn_coefficients (adaptation/quality.hpp); `wbgrasp learn` and the learning
 // tests use it. Errors name the labels file, the object's place in it and the value: an object
-// file that does not read, a template the database lacks, or optimal patterns that match none of
-// the object's candidates.
+// file that does not read, a template the database lacks, a template whose keyframes do not have
+// the robot's joint count, or optimal patterns that match none of the object's candidates.
 #pragma once
 
 #include <string>
@@ -18,6 +18,7 @@
 #include "wbgrasp/io/adaptation_json.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/result.hpp"
+#include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/selection/database.hpp"
 
 namespace wbgrasp::io {
@@ -53,6 +54,11 @@ double > [[nodiscard]] Result<LearningSet> assemble_learning_set(const LabelsFil
     if (templ == nullptr)
       return Error{std::string(labels_source) + ": " + ol.json_path + ".template: no template " +
                    std::to_string(ol.template_id) + " in the database"};
+    if (Result<void> fits = check_sequence_robot(
+            *templ, robot_traits<R>::configuration_size(robot),
+            std::string(labels_source) + ": " + ol.json_path + ".template: template " + std::to_string(ol.template_id));
+        !fits)
+      return fits.error();
     const Adaptation a = adapt_candidates(robot, *templ, place_on_table(m.value()), start, set.adapt);
     LabelledObject lo;
     bool any_optimal = false;

@@ -20,11 +20,14 @@
 //       ... ] }
 //
 // SI units; rotations as 3x3 row-major matrices (they read back bit for bit; a rotation that is
-// not orthonormal to 1e-6 is an error). Kinds: start, contact, end, table_depart. Part names as in
-// robot/body_part.hpp. "provenance" (optional, five strings, each optional) says who wrote the
-// file from what (SequenceProvenance); no stage reads it. The first keyframe must be the start and the last the end.
-// Unknown keys and keys given twice are errors; messages name the file, the JSON path and the bad value. Writing is
-// deterministic and atomic.
+// not orthonormal to 1e-6 is an error; so is a contact normal n_O that is not a unit vector to 1e-6
+// or a negative force). Times (keyframes' and events') are from 0 to max_stream_seconds, the
+// keyframes' non-decreasing. Every keyframe's q has the first one's length; that it is the robot's
+// configuration size is checked where a sequence meets a robot (check_sequence_robot). Kinds: start, contact, end,
+// table_depart. Part names as in robot/body_part.hpp. "provenance" (optional, five strings, each optional) says who
+// wrote the file from what (SequenceProvenance); no stage reads it. The first keyframe must be the start and the last
+// the end. Unknown keys and keys given twice are errors; messages name the file, the JSON path and the bad value.
+// Writing is deterministic and atomic.
 #pragma once
 
 #include <cmath>
@@ -71,10 +74,12 @@ inline KeyframeContact read_contact(const JsonField& f) {
   c.part = read_part(f.required("part"));
   c.p_O = read_vec3(f.required("p_O"));
   c.p_P = read_vec3(f.required("p_P"));
-  c.n_O = read_vec3(f.required("n_O"));
+  const JsonField n = f.required("n_O");
+  c.n_O = read_vec3(n);
+  if (std::abs(c.n_O.norm() - 1) > 1e-6) n.fail_expected("a unit normal");
   c.R_PO = read_rotation(f.required("R_PO"));
   c.distance = f.required("distance").number();
-  c.force = f.required("force").number();
+  c.force = read_nonnegative(f.required("force"));
   return c;
 }
 
@@ -99,6 +104,13 @@ inline HandState read_hand(const JsonField& f) {
   return h;
 }
 
+/// A time of a keyframe or an event: from 0 to max_stream_seconds (a sequence is recorded from a stream).
+inline double read_sequence_time(const JsonField& f) {
+  const double t = f.number();
+  if (t < 0 || t > max_stream_seconds) f.fail_expected("from 0 to " + format_number(max_stream_seconds) + " s");
+  return t;
+}
+
 inline Keyframe read_keyframe(const JsonField& f) {
   f.expect_object({"kind", "time", "events", "touching", "q", "object_pose", "contacts", "hands"}, "a keyframe");
   Keyframe k;
@@ -106,10 +118,11 @@ inline Keyframe read_keyframe(const JsonField& f) {
   const auto kk = keyframe_kind_from_name(kind.string());
   if (!kk) kind.fail_expected("\"start\", \"contact\", \"end\" or \"table_depart\"");
   k.kind = *kk;
-  k.time = f.required("time").number();
+  k.time = read_sequence_time(f.required("time"));
   for (const JsonField& e : f.required("events").elements()) {
     e.expect_object({"t", "part", "gained"}, "an event");
-    k.events.push_back({e.required("t").number(), read_bool(e.required("gained")), read_part(e.required("part"))});
+    k.events.push_back(
+        {read_sequence_time(e.required("t")), read_bool(e.required("gained")), read_part(e.required("part"))});
   }
   for (const JsonField& p : f.required("touching").elements()) k.touching.push_back(read_part(p));
   const auto q = f.required("q").elements("an array of joint angles");
@@ -169,7 +182,14 @@ inline GraspSequence read_sequence_document(const JsonField& root) {
   const JsonField list = root.required("keyframes");
   const auto keyframes = list.elements("an array of keyframes");
   if (keyframes.size() < 2) list.fail_expected("at least two keyframes (the start and the end)");
-  for (const JsonField& k : keyframes) s.keyframes.push_back(read_keyframe(k));
+  for (const JsonField& k : keyframes) {
+    s.keyframes.push_back(read_keyframe(k));
+    if (s.keyframes.size() > 1 && s.keyframes.back().time < s.keyframes[s.keyframes.size() - 2].time) {
+      const JsonField t = k.required("time");
+      t.fail("must not be before the previous keyframe (" + format_number(s.keyframes[s.keyframes.size() - 2].time) +
+             " s), got " + describe(t.json()));
+    }
+  }
   if (s.keyframes.front().kind != KeyframeKind::start)
     keyframes.front().required("kind").fail_expected("\"start\" (the first keyframe is the start state)");
   if (s.keyframes.back().kind != KeyframeKind::end)
@@ -266,6 +286,22 @@ inline Result<std::string> format_sequence(const GraspSequence& s, std::string_v
   }
   out += "  ]\n}\n";
   return out;
+}
+
+/// Checks that a sequence fits a robot: every keyframe's q has one angle per revolute joint of
+/// the robot (a sequence file does not know its robot; the commands and library functions that
+/// put the two together check this first, instead of failing inside the kinematics).
+/// @param configuration_size the robot's (RobotModel::configuration_size, robot_traits' for others)
+/// @param source names the sequence in messages (its file, or "<database>: templates[i]: <file>")
+/// @return success, or an Error "<source>: keyframes[i].q: must have the robot's N joint angles, got M".
+inline Result<void> check_sequence_robot(const GraspSequence& s, Eigen::Index configuration_size,
+                                         std::string_view source) {
+  for (std::size_t i = 0; i < s.keyframes.size(); ++i)
+    if (s.keyframes[i].q.size() != configuration_size)
+      return Error{located(source, index_path("keyframes", i) + ".q",
+                           "must have the robot's " + std::to_string(configuration_size) + " joint angles, got " +
+                               std::to_string(s.keyframes[i].q.size()))};
+  return {};
 }
 
 /// Writes a sequence file atomically (nothing half-written is left on an error).
