@@ -181,8 +181,10 @@ BENCHMARK(BM_TwoHandsLiftBox)
     ->Iterations(1);
 
 /// (d) A template's demonstration stream replayed as `demo record` does (record_demonstration),
-/// world built and placed outside the timing. Arguments: template 1-7, contact. The mesh reference
-/// runs for the palm-top template only (its seven replays would take most of an hour).
+/// world built and placed outside the timing. Arguments: template 1-7, contact, newton (0: the
+/// world's Newton iteration, 10 iterations with coefficient 0.003; 1: CPodes' default 3 with
+/// Simbody's 0.01, for comparison). The mesh reference runs for the palm-top template only (its
+/// seven replays would take most of an hour).
 void BM_TemplateReplay(benchmark::State& state) {
   static const char* names[] = {"1-precision-top", "2-precision-side", "3-palm-top", "4-palm-side",
                                 "5-two-hand",      "6-over-shoulder",  "7-under-arm"};
@@ -194,7 +196,12 @@ void BM_TemplateReplay(benchmark::State& state) {
   bool held = true;
   for (auto _ : state) {
     state.PauseTiming();
-    simbody::RobotWorld world(humanoid(), object, world_options(state.range(1)));
+    simbody::WorldOptions options = world_options(state.range(1));
+    if (state.range(2) == 1) {
+      options.newton_iterations = 3;
+      options.newton_coefficient = 0.01;
+    }
+    simbody::RobotWorld world(humanoid(), object, options);
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
     const Recording r = record_demonstration(humanoid(), world, object, stream);
@@ -207,12 +214,12 @@ void BM_TemplateReplay(benchmark::State& state) {
   }
   rtf.report(state);
   state.counters["held"] = held ? 1 : 0;
-  state.SetLabel(name + " " + contact_name(state.range(1)));
+  state.SetLabel(name + " " + contact_name(state.range(1)) + (state.range(2) == 1 ? " newton 3" : ""));
 }
 BENCHMARK(BM_TemplateReplay)
-    ->ArgNames({"template", "contact"})
-    ->ArgsProduct({{1, 2, 3, 4, 5, 6, 7}, {0}})
-    ->Args({3, 1})
+    ->ArgNames({"template", "contact", "newton"})
+    ->ArgsProduct({{1, 2, 3, 4, 5, 6, 7}, {0}, {0, 1}})
+    ->Args({3, 1, 0})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

@@ -22,6 +22,8 @@ Simulation make_simulation(const RobotModel& robot, const PlacedObject& object, 
   settings.transition_velocity = options.transition_velocity;
   settings.max_mesh_edge = options.max_mesh_edge;
   settings.accuracy = options.accuracy;
+  settings.newton_iterations = options.newton_iterations;
+  settings.newton_coefficient = options.newton_coefficient;
   settings.table_contact =
       options.table_support_points ? bridge::TableContact::support_points : bridge::TableContact::mesh;
   settings.object_material.static_friction = options.friction;

@@ -30,6 +30,11 @@ struct WorldOptions {
   /// (true, fast; bridge::TableContact says what this approximates) or through its meshes (false).
   bool table_support_points = true;
   double accuracy = 1e-3;  ///< the CPodes integrator's relative accuracy
+  /// CPodes' Newton iteration: iterations per step on its Jacobian before it builds a new one, and
+  /// the convergence coefficient (see bridge::WorldSettings for the measurements behind 10 and 0.003;
+  /// CPodes' own default is 3 with Simbody's 0.01).
+  int newton_iterations = 10;
+  double newton_coefficient = 0.003;
 };
 
 /// The robot at its table with the object, its body frame the object frame O of 3.4.2, reset to

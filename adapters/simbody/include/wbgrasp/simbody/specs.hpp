@@ -148,11 +148,17 @@ struct AnalyticContactSettings {
   /// N/m^1.5, a support point (box corner, rim point, a sphere's lowest point) against the table
   /// or a fixture: a 5 kg box on four corners sinks 0.06 mm.
   double support_stiffness = 1e8;
-  /// s/m: a stiff, lightly damped support rings (c = 5 took 25 times the evaluations of 50).
-  double support_dissipation = 50;
+  /// s/m: a stiff, lightly damped support rings (c = 5 took 25 times the evaluations of 50). A
+  /// light object pressed on the table by the fingers (the precision grasps' lift-off) rang at
+  /// c = 50 too; 200, with stick_time 10 ms, took the precision-side and palm-top replays from
+  /// 27,300 and 24,800 evaluations to 21,500 and 15,100 (bench_world, one run).
+  double support_dissipation = 200;
   double friction = 0.75;       ///< one coefficient, static = dynamic (3.2.1)
   double stick_stretch = 1e-4;  ///< m, elastic tangential deflection at the friction limit
-  double stick_time = 2.5e-3;   ///< s, tangential damping per tangential stiffness
+  /// s, tangential damping per tangential stiffness: the stretch's time constant. 2.5 ms left the
+  /// fingertips' stick springs ringing while a hand held an object (steps of 0.7 ms on the
+  /// precision-side replay); 10 ms halved the steps of the precision and palm replays.
+  double stick_time = 1e-2;
   /// The friction force is the spring-damper's up to this fraction of mu f_n, then bends smoothly
   /// (tanh, continuous slope) to mu f_n: a hard cap's kink made CPodes fail its error test while
   /// loaded contacts began to slide (palm-top replay: 72,000 evaluations with the hard cap, 47,000
