@@ -39,7 +39,7 @@ class CPodesStepper {
   struct Settings {
     double accuracy = 1e-3;  ///< relative tolerance; the absolute one is a tenth of it
     int internal_step_limit = 100000000;
-    double max_step = 0;  ///< s; 0: no limit
+    double max_step = 0;               ///< s; 0: no limit
     int newton_iterations = 3;         ///< per step, before a convergence failure (CPodes' default 3)
     double newton_coefficient = 0.01;  ///< CPodes' Newton convergence coefficient (Simbody's 0.01)
     /// Step freely and interpolate back to report times (true), or stop at each (false); see
