@@ -207,9 +207,11 @@ struct WorldSettings {
   /// test sooner, so the coefficient is tighter than Simbody's 0.01 (10 with 0.01 left 4 of the
   /// 100 random objects of seed 1 with velocity spikes of up to 1.8 mm/s at rest; 10 with 0.003
   /// none above 0.03 mm/s, 3 with 0.01 one at 0.14 mm/s). Measured (bench_world, evaluations, 3
-  /// and 0.01 against 10 and 0.003): template replays 1-7 18.4k/13.0k, 26.0k/27.3k, 29.6k/24.8k,
-  /// 16.9k/15.4k, 14.3k/9.5k, 39.6k/30.4k, 103.3k/58.8k (Jacobians 683/222 on the last); the hand
-  /// closing on a cylinder 16.0k/13.4k. 4, 5, 6 and 8 iterations were each worse on some replays.
+  /// and 0.01 against 10 and 0.003, with the contact's earlier support dissipation 50 s/m and stick
+  /// time 2.5 ms; bench_world's newton argument compares them today): template replays
+  /// 1-7 18.4k/13.0k, 26.0k/27.3k, 29.6k/24.8k, 16.9k/15.4k, 14.3k/9.5k, 39.6k/30.4k, 103.3k/58.8k (Jacobians 683/222
+  /// on the last); the hand closing on a cylinder 16.0k/13.4k. 4, 5, 6 and 8 iterations were each worse on some
+  /// replays.
   int newton_iterations = 10;
   double newton_coefficient = 0.003;
   /// true: CPodes steps freely and a report time it passed (step_to's end, a grasp controller's
