@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "wbgrasp/base/messages.hpp"
 #include "wbgrasp/io/json_text.hpp"
 #include "wbgrasp/io/result.hpp"
 
@@ -254,6 +255,14 @@ class JsonField {
     if (!value_->is_number()) fail_expected("a number");
     const double v = value_->get<double>();
     if (!std::isfinite(v)) fail_expected("a finite number");
+    return v;
+  }
+  /// This number; fails unless it is finite and within [lo, hi] ("must be from lo to hi unit,
+  /// got v").
+  [[nodiscard]] double number(double lo, double hi, std::string_view unit) const {
+    const double v = number();
+    if (v < lo || v > hi)
+      fail_expected("from " + format_number(lo) + " to " + format_number(hi) + " " + std::string(unit));
     return v;
   }
   /// This integer; fails unless it is an integer literal within [lo, hi] ("must be an integer

@@ -105,11 +105,7 @@ inline HandState read_hand(const JsonField& f) {
 }
 
 /// A time of a keyframe or an event: from 0 to max_stream_seconds (a sequence is recorded from a stream).
-inline double read_sequence_time(const JsonField& f) {
-  const double t = f.number();
-  if (t < 0 || t > max_stream_seconds) f.fail_expected("from 0 to " + format_number(max_stream_seconds) + " s");
-  return t;
-}
+inline double read_sequence_time(const JsonField& f) { return f.number(0, max_stream_seconds, "s"); }
 
 inline Keyframe read_keyframe(const JsonField& f) {
   f.expect_object({"kind", "time", "events", "touching", "q", "object_pose", "contacts", "hands"}, "a keyframe");

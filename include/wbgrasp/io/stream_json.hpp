@@ -78,11 +78,8 @@ inline StreamArm read_stream_arm(const JsonField& f) {
   if (auto p = f.optional("palm")) a.palm = read_point(*p, max_stream_reach);
   if (auto r = f.optional("palm_rpy_deg")) {
     const auto v = r->elements("an array of 3 numbers (roll, pitch, yaw)", 3);
-    const Vec3<double> deg(v[0].number(), v[1].number(), v[2].number());
-    for (std::size_t k = 0; k < 3; ++k)
-      if (std::abs(deg[static_cast<Eigen::Index>(k)]) > max_stream_angle_deg)
-        v[k].fail_expected("from -" + format_number(max_stream_angle_deg) + " to " +
-                           format_number(max_stream_angle_deg) + " deg");
+    const auto angle = [&](std::size_t k) { return v[k].number(-max_stream_angle_deg, max_stream_angle_deg, "deg"); };
+    const Vec3<double> deg(angle(0), angle(1), angle(2));
     a.palm_orientation = palm_rotation_from_degrees(deg);
     a.palm_rpy_deg = deg;
   }
@@ -121,9 +118,7 @@ inline DemonstrationStream read_stream_document(const JsonField& root) {
     f.expect_object({"t", "left", "right"}, "a sample");
     StreamSample sample;
     const JsonField t = f.required("t");
-    sample.time = t.number();
-    if (sample.time < 0 || sample.time > max_stream_seconds)
-      t.fail_expected("from 0 to " + format_number(max_stream_seconds) + " s");
+    sample.time = t.number(0, max_stream_seconds, "s");
     if (sample.time < previous)
       t.fail("must not be before the previous sample (" + format_number(previous) + " s), got " + describe(t.json()));
     previous = sample.time;
