@@ -1,6 +1,9 @@
 # The core's layering rule, checked on every header under INCLUDE_DIR/wbgrasp/<module>/:
 #
-#   base, detail < concepts < geometry < robot < demonstration < selection < adaptation < io
+#   base, detail < concepts < optimization, geometry < robot < demonstration < selection < adaptation
+#     < control < adjustment < planning < pipeline < io
+#
+# (modules of one layer may include each other's headers: optimization and geometry never do.)
 #
 # A header may include headers of its own module and of lower ones only: algorithms never depend
 # on file formats (io sits on top), and the concepts are written in their own vocabulary. Every
@@ -22,12 +25,17 @@ get_filename_component(INCLUDE_DIR "${INCLUDE_DIR}" ABSOLUTE)
 set(_layer_base 0)
 set(_layer_detail 0)
 set(_layer_concepts 1)
+set(_layer_optimization 2)
 set(_layer_geometry 2)
 set(_layer_robot 3)
 set(_layer_demonstration 4)
 set(_layer_selection 5)
 set(_layer_adaptation 6)
-set(_layer_io 7)
+set(_layer_control 7)
+set(_layer_adjustment 8)
+set(_layer_planning 9)
+set(_layer_pipeline 10)
+set(_layer_io 11)
 # third-party include prefixes and the package that provides them
 set(_pkg_Eigen3 "<Eigen/;<Eigen>")
 set(_pkg_nlohmann_json "<nlohmann/")

@@ -81,7 +81,7 @@ add_test(NAME "layering: an upward include (geometry including io) fails the che
          COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failtest/layering/include
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties("layering: an upward include (geometry including io) fails the check" PROPERTIES
-  PASS_REGULAR_EXPRESSION "wbgrasp/geometry/upward.hpp: geometry \\(layer 2\\) includes io \\(layer 7\\)")
+  PASS_REGULAR_EXPRESSION "wbgrasp/geometry/upward.hpp: geometry \\(layer 2\\) includes io \\(layer 11\\)")
 add_test(NAME "layering: a core linking a library no header includes fails the check"
          COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include "-DLINKED=${_core_links};Boost"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
