@@ -12,8 +12,10 @@
 
 #include <Eigen/Core>
 #include <concepts>
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace wbgrasp {
 
