@@ -170,6 +170,40 @@ TEST_CASE("read_sequence: write and read again gives the same sequence bit for b
   CHECK(b.value().template_id == 3);
 }
 
+TEST_CASE("read_sequence: an adjusted sequence's desired distances, controlling parts and table flag read back") {
+  GraspSequence a = small_sequence();
+  Keyframe& k = a.keyframes[1];
+  k.hands[1].contact->desired_distance = 0.025;
+  k.contacts[0].desired_distance = -0.002;
+  k.controlling = {BodyPart::right_hand};
+  k.avoid_table = false;
+  a.keyframes[2].avoid_table = true;
+  const std::string text = io::format_sequence(a).value();
+  const io::Result<GraspSequence> b = io::parse_sequence(text, "seq.json");
+  REQUIRE_MESSAGE(b, (b ? "" : b.error().message));
+  CHECK(io::format_sequence(b.value()).value() == text);
+  const Keyframe& r = b.value().keyframes[1];
+  CHECK(r.hands[1].contact->desired_distance == 0.025);
+  CHECK(r.hands[1].contact->desired() == 0.025);
+  CHECK(r.contacts[0].desired() == -0.002);
+  CHECK(r.controlling == std::vector<BodyPart>{BodyPart::right_hand});
+  CHECK(r.avoid_table == false);
+  CHECK(b.value().keyframes[2].avoid_table == true);
+  // absent keys: a recorded sequence's
+  const Keyframe& s0 = b.value().keyframes[0];
+  CHECK_FALSE(s0.avoid_table);
+  CHECK(s0.controlling.empty());
+  CHECK_FALSE(s0.contacts[0].desired_distance);
+  CHECK(s0.contacts[0].desired() == s0.contacts[0].distance);
+  // a desired distance out of range is refused with its field
+  std::string bad = text;
+  bad.replace(bad.find("\"desired_distance\": -0.002"), 26, "\"desired_distance\": -0.7");
+  const io::Result<GraspSequence> e = io::parse_sequence(bad, "seq.json");
+  REQUIRE_FALSE(e);
+  CHECK(e.error().message ==
+        "seq.json: keyframes[1].contacts[0].desired_distance: must be from -0.5 to 0.5 m, got -0.7");
+}
+
 TEST_CASE("read_sequence: a sequence file is written atomically and read back") {
   const fs::path dir = fs::temp_directory_path() / "wbgrasp_sequence_json_test";
   fs::create_directories(dir);

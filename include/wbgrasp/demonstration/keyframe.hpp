@@ -66,6 +66,12 @@ struct KeyframeContact {
   Mat3<double> R_PO = Mat3<double>::Identity();  ///< orientation of the object frame in the part's frame
   double distance = 0;  ///< m: the signed distance from p_O to p_P along the normal (< 0: overlap)
   double force = 0;     ///< N, the contact force the world reported (0 for a knuckle contact)
+  /// m: the distance along the normal the grasp controller holds the part at (3.3.1, 7.2.2, 7.3):
+  /// keyframe adjustment deepens it (more negative: pressed further in, so the servo pushes
+  /// harder) for a contact that is not made or slips. Absent: `distance` (as recorded or mapped).
+  std::optional<double> desired_distance;
+
+  [[nodiscard]] double desired() const { return desired_distance.value_or(distance); }
 };
 
 /// One hand at a keyframe (4.3).
@@ -100,6 +106,13 @@ struct Keyframe {
   /// Every part touching the object at `time` (a hand when any of its links touches, whatever
   /// its knuckle contact's distance), the table included, each once, in BodyPart order.
   std::vector<BodyPart> touching;
+
+  /// Set by keyframe adjustment (7.4.1): the parts that move the object in this keyframe (the
+  /// touching hands; else the touching arm parts). Empty in recorded and mapped sequences.
+  std::vector<BodyPart> controlling;
+  /// Set by keyframe adjustment (7.5): whether this keyframe must hold the object off the table
+  /// (the end and table-depart keyframes). Absent: not adjusted.
+  std::optional<bool> avoid_table;
 
   [[nodiscard]] bool touches(BodyPart p) const { return std::ranges::find(touching, p) != touching.end(); }
   [[nodiscard]] bool on_table() const { return touches(BodyPart::table); }

@@ -19,6 +19,11 @@
 //                             "contact": { ...a contact, the knuckle's... }}} },
 //       ... ] }
 //
+// An adjusted sequence (keyframe adjustment, ch. 7) adds optional keys: a contact's
+// "desired_distance" (m, the depth the grasp controller holds it at), a keyframe's "controlling"
+// (the parts that move the object, 7.4.1) and "avoid_table" (true for keyframes that must hold
+// the object off the table, 7.5). Absent keys read as a recorded or mapped sequence's.
+//
 // SI units; rotations as 3x3 row-major matrices (they read back bit for bit; a rotation that is
 // not orthonormal to 1e-6 is an error; so is a contact normal n_O that is not a unit vector to 1e-6
 // or a negative force). Times (keyframes' and events') are from 0 to max_stream_seconds, the
@@ -47,6 +52,9 @@
 namespace wbgrasp::io {
 
 inline constexpr std::string_view sequence_format_name = "wbgrasp-grasp-sequence";
+/// m: the largest |desired_distance| a contact may ask for (a part half a metre into or away from
+/// an object is no contact; the loops of ch. 7 deepen by millimetres).
+inline constexpr double max_desired_depth = 0.5;
 
 namespace detail {
 
@@ -69,7 +77,7 @@ inline BodyPart read_part(const JsonField& f) {
 }
 
 inline KeyframeContact read_contact(const JsonField& f) {
-  f.expect_object({"part", "p_O", "p_P", "n_O", "R_PO", "distance", "force"}, "a contact");
+  f.expect_object({"part", "p_O", "p_P", "n_O", "R_PO", "distance", "force", "desired_distance"}, "a contact");
   KeyframeContact c;
   c.part = read_part(f.required("part"));
   c.p_O = read_vec3(f.required("p_O"));
@@ -80,6 +88,8 @@ inline KeyframeContact read_contact(const JsonField& f) {
   c.R_PO = read_rotation(f.required("R_PO"));
   c.distance = f.required("distance").number();
   c.force = read_nonnegative(f.required("force"));
+  if (auto d = f.optional("desired_distance"))
+    c.desired_distance = d->number(-max_desired_depth, max_desired_depth, "m");
   return c;
 }
 
@@ -108,7 +118,9 @@ inline HandState read_hand(const JsonField& f) {
 inline double read_sequence_time(const JsonField& f) { return f.number(0, max_stream_seconds, "s"); }
 
 inline Keyframe read_keyframe(const JsonField& f) {
-  f.expect_object({"kind", "time", "events", "touching", "q", "object_pose", "contacts", "hands"}, "a keyframe");
+  f.expect_object(
+      {"kind", "time", "events", "touching", "controlling", "avoid_table", "q", "object_pose", "contacts", "hands"},
+      "a keyframe");
   Keyframe k;
   const JsonField kind = f.required("kind");
   const auto kk = keyframe_kind_from_name(kind.string());
@@ -121,6 +133,9 @@ inline Keyframe read_keyframe(const JsonField& f) {
         {read_sequence_time(e.required("t")), read_bool(e.required("gained")), read_part(e.required("part"))});
   }
   for (const JsonField& p : f.required("touching").elements()) k.touching.push_back(read_part(p));
+  if (auto c = f.optional("controlling"))
+    for (const JsonField& p : c->elements()) k.controlling.push_back(read_part(p));
+  if (auto a = f.optional("avoid_table")) k.avoid_table = read_bool(*a);
   const auto q = f.required("q").elements("an array of joint angles");
   k.q.resize(static_cast<Eigen::Index>(q.size()));
   for (std::size_t i = 0; i < q.size(); ++i) k.q[static_cast<Eigen::Index>(i)] = q[i].number();
@@ -210,7 +225,8 @@ inline std::string format_contact(const KeyframeContact& c) {
   return "{\"part\": " + json_string(name_of(c.part)) + ", \"p_O\": " + format_vec(c.p_O) +
          ", \"p_P\": " + format_vec(c.p_P) + ", \"n_O\": " + format_vec(c.n_O) +
          ", \"R_PO\": " + format_rotation(c.R_PO) + ", \"distance\": " + format_number(c.distance) +
-         ", \"force\": " + format_number(c.force) + "}";
+         ", \"force\": " + format_number(c.force) +
+         (c.desired_distance ? ", \"desired_distance\": " + format_number(*c.desired_distance) : std::string()) + "}";
 }
 
 inline std::string format_hand(const HandState& h) {
@@ -269,7 +285,15 @@ inline Result<std::string> format_sequence(const GraspSequence& s, std::string_v
     out += "],\n     \"touching\": [";
     for (std::size_t p = 0; p < k.touching.size(); ++p)
       out += std::string(p ? ", " : "") + json_string(name_of(k.touching[p]));
-    out += "],\n     \"q\": [";
+    out += "],\n";
+    if (!k.controlling.empty()) {
+      out += "     \"controlling\": [";
+      for (std::size_t p = 0; p < k.controlling.size(); ++p)
+        out += std::string(p ? ", " : "") + json_string(name_of(k.controlling[p]));
+      out += "],\n";
+    }
+    if (k.avoid_table) out += std::string("     \"avoid_table\": ") + (*k.avoid_table ? "true" : "false") + ",\n";
+    out += "     \"q\": [";
     for (Eigen::Index j = 0; j < k.q.size(); ++j) out += std::string(j ? ", " : "") + format_number(k.q[j]);
     out += "],\n     \"object_pose\": {\"p\": " + detail::format_vec(k.X_WO.p) +
            ", \"R\": " + detail::format_rotation(k.X_WO.R) + "},\n";
