@@ -108,6 +108,7 @@
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/convex_distance.hpp"
 #include "wbgrasp/geometry/object_model.hpp"
+#include "wbgrasp/geometry/posed_primitives.hpp"
 #include "wbgrasp/geometry/table.hpp"
 #include "wbgrasp/robot/robot_traits.hpp"  // the core's RobotModel as a GraspingRobot
 
@@ -204,35 +205,6 @@ S rotation_angle(const Mat3<S>& Ra, const Mat3<S>& Rb) {
   const S c = std::clamp((D.trace() - S(1)) / S(2), S(-1), S(1));
   const S s = Vec3<S>(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1)).norm() / S(2);
   return std::atan2(s, c);
-}
-
-/// One object primitive posed in the world, with its local bounding box for pruning.
-template <Scalar S>
-struct PosedPrimitive {
-  PrimitiveTpl<S> shape;
-  RigidTransform<S> X_WP;
-  Vec3<S> half_extents = Vec3<S>::Zero();  ///< of the primitive's bounding box in its own frame
-};
-
-template <Scalar S>
-std::vector<PosedPrimitive<S>> posed_primitives(const ObjectModelTpl<S>& object, const RigidTransform<S>& X_WM) {
-  std::vector<PosedPrimitive<S>> out;
-  const std::vector<RigidTransform<S>> X_MP = primitive_poses(object);
-  out.reserve(object.primitives.size());
-  for (std::size_t i = 0; i < object.primitives.size(); ++i) {
-    const Vec3<S> h = std::visit([](const auto& p) { return local_half_extents(p); }, object.primitives[i]);
-    out.push_back({object.primitives[i], X_WM * X_MP[i], h});
-  }
-  return out;
-}
-
-/// Whether the shape (segment a b swept by radius r, world) may overlap the primitive: the
-/// segment's box in the primitive's frame, grown by r, meets the primitive's box (conservative).
-template <Scalar S>
-bool may_overlap(const PosedPrimitive<S>& p, const Vec3<S>& a, const Vec3<S>& b, S r) {
-  const Vec3<S> a_P = p.X_WP.R.transpose() * (a - p.X_WP.p), b_P = p.X_WP.R.transpose() * (b - p.X_WP.p);
-  const Vec3<S> lo = a_P.cwiseMin(b_P).array() - r, hi = a_P.cwiseMax(b_P).array() + r;
-  return (lo.array() <= p.half_extents.array()).all() && (hi.array() >= -p.half_extents.array()).all();
 }
 
 /// Adds one shape's (sphere or capsule, world frame) collisions to `out`.
@@ -386,7 +358,7 @@ template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
 [[nodiscard]] HandCollisionTpl<S> hand_collisions(const R& robot, const robot_data_t<R>& data, Side side,
                                                   const ObjectModelTpl<S>& object, const RigidTransform<S>& X_WM,
                                                   const ArmFitOptionsTpl<S>& options = {}) {
-  const auto primitives = detail::posed_primitives(object, X_WM);
+  const auto primitives = posed_primitives(object, X_WM);
   return detail::hand_collisions(robot, data, side, std::span<const detail::PosedPrimitive<S>>(primitives), options);
 }
 
@@ -585,7 +557,7 @@ template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
   detail::score_contacts(robot, data, X_WO, contacts, options, fit);
 
   // 6.4.4: collisions of the fitted hands, and the push-outs
-  const auto posed = detail::posed_primitives(object, X_WM);
+  const auto posed = posed_primitives(object, X_WM);
   const std::span<const detail::PosedPrimitive<S>> primitives(posed);
   for (Side s : both_sides) {
     ArmSideFitTpl<S>& sf = fit.sides[index_of(s)];
