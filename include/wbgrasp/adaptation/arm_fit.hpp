@@ -359,7 +359,7 @@ template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
                                                   const ObjectModelTpl<S>& object, const RigidTransform<S>& X_WM,
                                                   const ArmFitOptionsTpl<S>& options = {}) {
   const auto primitives = posed_primitives(object, X_WM);
-  return detail::hand_collisions(robot, data, side, std::span<const detail::PosedPrimitive<S>>(primitives), options);
+  return detail::hand_collisions(robot, data, side, std::span<const PosedPrimitive<S>>(primitives), options);
 }
 
 /// Fits the arms to the desired contacts of the first keyframe in which an arm touches the
@@ -558,7 +558,7 @@ template <GraspingRobot R, Scalar S = robot_scalar_t<R>>
 
   // 6.4.4: collisions of the fitted hands, and the push-outs
   const auto posed = posed_primitives(object, X_WM);
-  const std::span<const detail::PosedPrimitive<S>> primitives(posed);
+  const std::span<const PosedPrimitive<S>> primitives(posed);
   for (Side s : both_sides) {
     ArmSideFitTpl<S>& sf = fit.sides[index_of(s)];
     if (!sf.fitted) continue;
