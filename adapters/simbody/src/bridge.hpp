@@ -51,6 +51,8 @@ struct SurfacePoint {
 SurfacePoint nearest_surface_point(const PrimitiveSpec& primitive, const Eigen::Vector3d& p_P);
 
 class SimulationBackend;
+/// The whole state of a SimulationBackend (backend/world.cpp), as SimulationBackend::snapshot takes it.
+struct WorldState;
 namespace detail {
 struct SceneHandles;  // backend/world_backend.hpp: the Simbody handles a viewer draws from
 SceneHandles scene_handles(const SimulationBackend& world);
@@ -113,6 +115,9 @@ class SimulationBackend {
   void set_servo_gains(int joint, const ServoGains& gains);
   ServoGains servo_gains(int joint) const;
   Eigen::VectorXd servo_torques() const;  ///< N m, the servo's torque on every joint now (stops included)
+  Eigen::VectorXd stop_torques() const;   ///< N m, the joint stops' part of servo_torques alone
+  /// Per joint, |servo torque| / effort now (0..1), the stops excluded; 0 for a joint of no effort.
+  Eigen::VectorXd servo_saturation() const;
 
   // ---- hands (3.3.2)
   /// Adds a hand; returns its index. Throws std::invalid_argument for links that are not revolute.
@@ -139,6 +144,15 @@ class SimulationBackend {
   std::vector<ContactEvent> drain_contact_events();
   /// The parts touching the object now, with their forces.
   std::vector<PartTouch> touching_parts() const;
+
+  // ---- snapshots
+  /// The whole state now (Simulation::Snapshot says what that is), immutable, to restore later.
+  std::shared_ptr<const WorldState> snapshot() const;
+  /// Back to a snapshot of this world; the integrator restarts there. Throws std::invalid_argument
+  /// for a snapshot of another world, or of this one before a hand was added.
+  void restore(const WorldState& state);
+  /// s, the time of a snapshot.
+  static double time_of(const WorldState& state);
 
   /// Triangles of the object's contact meshes and their longest edge (m), for checks.
   int object_mesh_faces() const;

@@ -117,6 +117,20 @@ ServoGains Simulation::servo_gains(int joint) const {
   return {g.k_p, g.k_v};
 }
 Eigen::VectorXd Simulation::servo_torques() const { return world_->servo_torques(); }
+Eigen::VectorXd Simulation::stop_torques() const { return world_->stop_torques(); }
+Eigen::VectorXd Simulation::servo_saturation() const { return world_->servo_saturation(); }
+
+Simulation::Snapshot Simulation::snapshot() const {
+  Snapshot s;
+  s.state_ = world_->snapshot();
+  s.time_ = bridge::SimulationBackend::time_of(*s.state_);
+  return s;
+}
+
+void Simulation::restore(const Snapshot& snapshot) {
+  if (snapshot.empty()) throw std::invalid_argument("Simulation::restore: an empty snapshot");
+  world_->restore(*snapshot.state_);
+}
 
 int Simulation::add_hand(const bridge::HandSpec& hand) { return world_->add_hand(hand); }
 void Simulation::preshape(int hand) { world_->preshape(hand); }

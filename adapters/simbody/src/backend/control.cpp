@@ -74,16 +74,18 @@ double JointServo::target_at(double t) const {
   return limited ? std::clamp(q_d, q_min, q_max) : q_d;
 }
 
-double JointServo::torque(double t, double q, double u) const {
+double JointServo::drive_torque(double t, double q, double u) const {
   const double v_d = gains.k_p * (target_at(t) - q);
   const double demand = gains.k_v * (v_d - u);
-  double tau = smooth && effort > 0 ? effort * std::tanh(demand / effort) : std::clamp(demand, -effort, effort);
-  if (limited) {
-    // one-sided Hunt-Crossley stop: it only ever pushes back into the range
-    if (q > q_max) tau -= std::max(0.0, limit_stiffness * (q - q_max) * (1 + limit_dissipation * u));
-    if (q < q_min) tau += std::max(0.0, limit_stiffness * (q_min - q) * (1 - limit_dissipation * u));
-  }
-  return tau;
+  return smooth && effort > 0 ? effort * std::tanh(demand / effort) : std::clamp(demand, -effort, effort);
+}
+
+double JointServo::stop_torque(double q, double u) const {
+  if (!limited) return 0;
+  // one-sided Hunt-Crossley stop: it only ever pushes back into the range
+  if (q > q_max) return -std::max(0.0, limit_stiffness * (q - q_max) * (1 + limit_dissipation * u));
+  if (q < q_min) return std::max(0.0, limit_stiffness * (q_min - q) * (1 - limit_dissipation * u));
+  return 0;
 }
 
 HandController::HandController(const HandSpec& spec, std::vector<int> joint_of_entry,

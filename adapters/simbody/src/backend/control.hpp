@@ -54,8 +54,12 @@ struct JointServo {
 
   /// The target at time t, clamped into the limits.
   [[nodiscard]] double target_at(double t) const;
-  /// N m at time t for angle q (rad) and speed u (rad/s).
-  [[nodiscard]] double torque(double t, double q, double u) const;
+  /// N m at time t for angle q (rad) and speed u (rad/s): drive_torque + stop_torque.
+  [[nodiscard]] double torque(double t, double q, double u) const { return drive_torque(t, q, u) + stop_torque(q, u); }
+  /// N m, the servo's own torque (at most the effort): what its motor exerts.
+  [[nodiscard]] double drive_torque(double t, double q, double u) const;
+  /// N m, the joint stop's torque (zero inside the limits; not capped by the effort).
+  [[nodiscard]] double stop_torque(double q, double u) const;
 };
 
 /// What the controller sees of the world at a sampling instant.

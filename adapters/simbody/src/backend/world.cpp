@@ -3,7 +3,9 @@
 // analytic_contact.hpp, or Simbody's elastic foundation on object meshes as the reference; the
 // integrator is CPodes BDF/Newton driven by cpodes_stepper.hpp.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -80,6 +82,22 @@ bool part_less(const PartId& a, const PartId& b) {
 bool part_equal(const PartId& a, const PartId& b) { return a.kind == b.kind && a.id == b.id; }
 }  // namespace
 
+/// Everything a world's future depends on: the Simbody State (time, q, u, z, every discrete variable
+/// (the friction anchors, gravity's and the table lock's switches) and the caches as they were), the
+/// servos (targets and their paths, gains) and hand controllers, which live outside the State, the
+/// switches' settings, and the contact-event bookkeeping. Not the integrator's history: a restore
+/// restarts CPodes.
+struct WorldState {
+  std::uint64_t world = 0;  ///< SimulationBackend::Impl::serial
+  State state;
+  bool gravity = true, table = true;
+  std::vector<detail::JointServo> servos;
+  std::vector<detail::HandController> hands;
+  std::vector<PartId> touching;
+  std::vector<ContactEvent> events;
+  std::size_t drained = 0;
+};
+
 struct SimulationBackend::Impl {
   RobotSpec robot;
   ObjectSpec object;
@@ -112,6 +130,8 @@ struct SimulationBackend::Impl {
   std::vector<Added> added;
   std::vector<SurfaceOwner> owners;  // by ContactSurfaceIndex
 
+  /// Tells this world's snapshots from another's (a State fits only the system it was made by).
+  std::uint64_t serial = next_serial();
   std::unique_ptr<detail::CPodesStepper> stepper;
   /// ContactModel::analytic: the contact element (owned by the force subsystem); null for mesh.
   const detail::AnalyticContact* analytic = nullptr;
@@ -126,6 +146,11 @@ struct SimulationBackend::Impl {
   std::size_t drained = 0;
   std::vector<char> link_touches;
   std::vector<double> link_forces;
+
+  static std::uint64_t next_serial() {
+    static std::atomic<std::uint64_t> count{0};
+    return ++count;
+  }
 
   Impl(const RobotSpec& r, const ObjectSpec& o, const WorldSettings& s)
       : robot(r), object(o), settings(s), matter(system), forces(system), tracker(system), contact(system, tracker) {
@@ -998,6 +1023,72 @@ Eigen::VectorXd SimulationBackend::servo_torques() const {
   }
   return tau;
 }
+
+Eigen::VectorXd SimulationBackend::stop_torques() const {
+  const State& s = impl_->stepper->state();
+  Eigen::VectorXd tau(impl_->num_q);
+  for (int j = 0; j < impl_->num_q; ++j) {
+    const detail::JointServo& servo = impl_->servos[j];
+    const MobilizedBody& mb = impl_->links[servo.link];
+    tau[j] = servo.stop_torque(mb.getOneQ(s, MobilizerQIndex(0)), mb.getOneU(s, MobilizerUIndex(0)));
+  }
+  return tau;
+}
+
+Eigen::VectorXd SimulationBackend::servo_saturation() const {
+  const State& s = impl_->stepper->state();
+  Eigen::VectorXd out(impl_->num_q);
+  for (int j = 0; j < impl_->num_q; ++j) {
+    const detail::JointServo& servo = impl_->servos[j];
+    const MobilizedBody& mb = impl_->links[servo.link];
+    const double tau =
+        servo.drive_torque(s.getTime(), mb.getOneQ(s, MobilizerQIndex(0)), mb.getOneU(s, MobilizerUIndex(0)));
+    out[j] = servo.effort > 0 ? std::min(1.0, std::abs(tau) / servo.effort) : 0.0;
+  }
+  return out;
+}
+
+// ---- snapshots
+
+std::shared_ptr<const WorldState> SimulationBackend::snapshot() const {
+  const Impl& w = *impl_;
+  auto out = std::make_shared<WorldState>();
+  out->world = w.serial;
+  out->state = w.stepper->state();
+  out->gravity = w.settings.gravity;
+  out->table = w.settings.table;
+  out->servos = w.servos;
+  out->hands = w.hands;
+  out->touching = w.touching;
+  out->events = w.events;
+  out->drained = w.drained;
+  return out;
+}
+
+void SimulationBackend::restore(const WorldState& state) {
+  Impl& w = *impl_;
+  if (state.world != w.serial)
+    throw std::invalid_argument("SimulationBackend::restore: the snapshot is of another world");
+  if (state.hands.size() != w.hands.size() || state.servos.size() != w.servos.size())
+    throw std::invalid_argument("SimulationBackend::restore: the snapshot was taken with " +
+                                std::to_string(state.hands.size()) + " hands, the world has " +
+                                std::to_string(w.hands.size()));
+  w.settings.gravity = state.gravity;
+  w.settings.table = state.table;
+  w.servos = state.servos;  // the vector the servo force element reads, assigned in place
+  w.hands = state.hands;
+  w.touching = state.touching;
+  w.events = state.events;
+  w.drained = state.drained;
+  // as restart(): the copy's caches from Dynamics on are recomputed (the targets are read from
+  // outside the State), CPodes starts afresh at first order with a new Jacobian
+  State s = state.state;
+  s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
+  w.stepper->initialize(s);
+  ++w.restarts;
+}
+
+double SimulationBackend::time_of(const WorldState& state) { return state.state.getTime(); }
 
 // ---- hands
 

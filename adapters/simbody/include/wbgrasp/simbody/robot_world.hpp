@@ -23,8 +23,11 @@ namespace wbgrasp::simbody {
 /// The grasp controller's numbers for both hands (3.3.2, 9.3).
 struct HandOptions {
   double close_rate = 1.5;  ///< rad/s at which a curling joint's target moves
-  double low_force = 1.0;   ///< N per finger, the low level (adjusting, 9.3)
-  double high_force = 3.0;  ///< N per finger, the high level (lifting)
+  /// N per finger, GraspForce::low: the first of execution's two trials (9.3)
+  double low_force = 1.0;
+  /// N per finger, GraspForce::high: the second trial, run from the start only if the object
+  /// dropped in the first (9.3)
+  double high_force = 3.0;
   double force_gain = 0.5;  ///< rad/s of base-joint target speed per newton of force error
 };
 
@@ -67,8 +70,11 @@ class RobotWorld {
   /// Time 0, the robot at q (every joint's target q), the object at X_WO, all at rest; hands not
   /// grasping, their preshape flat until commanded; contact events start again.
   void reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO);
+  /// Switches for diagnostics and tests: the thesis keeps the table in every stage (7.5).
   void set_gravity(bool on) { world_.set_gravity(on); }
   void set_table(bool on) { world_.set_table(on); }
+  [[nodiscard]] bool gravity() const { return world_.gravity(); }
+  [[nodiscard]] bool table() const { return world_.table(); }
   /// The servo targets of every joint that is not a hand's (arms, and any others): a step. The
   /// hands' entries of q_d are ignored: the hands follow command_hand.
   void set_joint_targets(const Eigen::VectorXd& q_d);
@@ -88,6 +94,31 @@ class RobotWorld {
   [[nodiscard]] RigidTransform<double> object_pose() const { return world_.object_pose(); }
   /// The object's contacts with the robot's body parts and the table, now (fixtures: simulation()).
   [[nodiscard]] std::vector<PartContact> contacts() const;
+  /// v_WO: m/s, the velocity of the object frame's origin, world.
+  [[nodiscard]] Vec3<double> object_velocity() const { return world_.object_velocity(); }
+  /// w_WO: rad/s, the object's angular velocity, world.
+  [[nodiscard]] Vec3<double> object_angular_velocity() const { return world_.object_angular_velocity(); }
+  /// Per entry of q (hands included), |servo torque| / effort now in [0, 1], the joint stops'
+  /// torque excluded (Simulation::servo_saturation). An arm joint near 1 while the grasp holds
+  /// still: the object is too heavy for the arm.
+  [[nodiscard]] Eigen::VectorXd servo_saturation() const { return world_.servo_saturation(); }
+
+  /// The whole world at one instant: the Simulation's snapshot (its State, servos, hand
+  /// controllers, switches, contact events: Simulation::Snapshot) and the last command per hand.
+  struct Snapshot {
+    Simulation::Snapshot world;
+    std::array<HandCommand, 2> commands{};
+    [[nodiscard]] double time() const { return world.time(); }  ///< s
+  };
+  [[nodiscard]] Snapshot snapshot() const { return {world_.snapshot(), commands_}; }
+  /// Back to a snapshot of this world, whatever happened since (reset, switches, targets,
+  /// commands). The integrator restarts there: every run from one snapshot is bit-identical to
+  /// every other, not to the run that went on from the snapshot's instant without a restore
+  /// (Simulation::restore). Throws std::invalid_argument for a snapshot of another world.
+  void restore(const Snapshot& s) {
+    world_.restore(s.world);
+    commands_ = s.commands;
+  }
 
   // ---- more of the same world
   [[nodiscard]] const HandCommand& hand_command(Side side) const { return commands_[index_of(side)]; }
@@ -95,8 +126,6 @@ class RobotWorld {
   [[nodiscard]] std::vector<double> finger_forces(Side side) const;
   /// Pose of a body part's frame (its part link's); the world frame for the table and the floor.
   [[nodiscard]] RigidTransform<double> part_pose(BodyPart part) const;
-  [[nodiscard]] Vec3<double> object_velocity() const { return world_.object_velocity(); }
-  [[nodiscard]] Vec3<double> object_angular_velocity() const { return world_.object_angular_velocity(); }
   /// Every gain and loss of contact between the object and a body part or the table since reset.
   [[nodiscard]] std::vector<PartEvent> contact_events() const;
   /// The body parts (and the table) touching the object now, each once, in BodyPart order.

@@ -29,6 +29,7 @@ namespace wbgrasp::simbody {
 
 namespace bridge {
 class SimulationBackend;  // internal (src/bridge.hpp)
+struct WorldState;        // internal: what a Simulation::Snapshot holds
 }  // namespace bridge
 
 /// What touches what in a contact (mirrors bridge::ContactKind).
@@ -179,6 +180,15 @@ class Simulation {
   void set_servo_gains(int joint, const ServoGains& gains);
   [[nodiscard]] ServoGains servo_gains(int joint) const;
   [[nodiscard]] Eigen::VectorXd servo_torques() const;  ///< N m on every joint now, joint stops included
+  /// N m on every joint now, the joint stops' part of servo_torques() alone (zero inside the limits).
+  [[nodiscard]] Eigen::VectorXd stop_torques() const;
+  /// Per joint, |servo torque| / effort now, in [0, 1]: the servo's own torque only, without the
+  /// joint stop's, so a joint pressed against its limit reads only what its motor adds (with the
+  /// default gains the servo and the stop, equally stiff, share a load that presses a joint past its
+  /// limit). 1 (clamp) or nearly 1 (a hand's tanh) when the motor gives all it has; 0 for a joint of
+  /// no effort. A joint that stays near 1 while the world is at rest is too weak for its load
+  /// (an object too heavy to lift).
+  [[nodiscard]] Eigen::VectorXd servo_saturation() const;
 
   // ---- hands (3.3.2). A hand drives the servo targets of its links.
   /// Adds a hand described by `hand` (bridge::HandSpec); returns its index.
@@ -210,6 +220,40 @@ class Simulation {
   std::vector<ContactEvent> drain_contact_events();
   /// The parts touching the object now, with their forces.
   [[nodiscard]] std::vector<PartTouch> touching_parts() const;
+
+  // ---- snapshots
+  /// The whole state of the world at one instant, to go back to (restore). Copies share one
+  /// immutable value; a default-constructed Snapshot is empty (restore throws).
+  ///
+  /// It holds the Simbody State (time, every joint angle and speed, the object's pose and
+  /// velocity, the analytic contact's friction anchors and every other discrete variable: gravity's
+  /// switch and the table's lock), every servo (target, a move_joints_to ramp or track_joints_to
+  /// path in progress, gains), every hand controller (preshape, finger phases, held joints, the
+  /// base joints' force control and level, measured finger forces), the gravity and table
+  /// switches, and the contact-event log (the parts touching at the last sample, every event since
+  /// reset, the drain mark). Not kept: the integrator's history (CPodes' order, step size and
+  /// Jacobian) and the statistics' counters.
+  class Snapshot {
+   public:
+    Snapshot() = default;
+    /// s, the simulated time it was taken at (-1: empty).
+    [[nodiscard]] double time() const { return time_; }
+    [[nodiscard]] bool empty() const { return state_ == nullptr; }
+
+   private:
+    friend class Simulation;
+    std::shared_ptr<const bridge::WorldState> state_;
+    double time_ = -1;
+  };
+  /// The whole state now.
+  [[nodiscard]] Snapshot snapshot() const;
+  /// Back to a snapshot of this world (after any reset, switches, targets and commands since).
+  /// The integrator restarts from the restored state as after reset, a first-order step with a
+  /// fresh Jacobian: a run from a restored snapshot is not bit-identical to the run that went on
+  /// from the snapshot's instant without it (they agree to about the integrator's accuracy), but
+  /// every run from one snapshot is bit-identical to every other. Throws std::invalid_argument for
+  /// an empty snapshot, one of another Simulation, or one taken before a hand was added.
+  void restore(const Snapshot& snapshot);
 
   [[nodiscard]] int object_mesh_faces() const;        ///< triangles of the object's meshes
   [[nodiscard]] double object_mesh_max_edge() const;  ///< their longest edge, m
