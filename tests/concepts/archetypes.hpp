@@ -24,9 +24,19 @@ struct Contact {
 };
 
 // A kinematic toy world: the object falls when the table is gone, nothing else moves but the
-// joints, which jump to their targets. Enough to exercise code written against the concept.
+// joints, which jump to their targets (so no servo ever works: saturation 0). Enough to exercise
+// code written against the concept.
 class ToyWorld {
  public:
+  /// Everything step_to reads and writes.
+  struct Snapshot {
+    Eigen::VectorXd q, target;
+    RigidTransform<double> X_WO;
+    double t = 0;
+    bool gravity = true, table = true;
+    wbgrasp::HandCommand hand;
+  };
+
   explicit ToyWorld(int) {}
   void reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO) { q_ = q, X_WO_ = X_WO, t_ = 0; }
   void set_gravity(bool on) { gravity_ = on; }
@@ -44,6 +54,16 @@ class ToyWorld {
   std::vector<Contact> contacts() const {
     if (!table_) return {};
     return {Contact{}};
+  }
+  Vec3<double> object_velocity() const {
+    return gravity_ && !table_ ? Vec3<double>(0, 0, -9.81 * t_) : Vec3<double>::Zero();
+  }
+  Vec3<double> object_angular_velocity() const { return Vec3<double>::Zero(); }
+  Eigen::VectorXd servo_saturation() const { return Eigen::VectorXd::Zero(q_.size()); }
+  Snapshot snapshot() const { return {q_, target_, X_WO_, t_, gravity_, table_, hand_}; }
+  void restore(const Snapshot& s) {
+    q_ = s.q, target_ = s.target, X_WO_ = s.X_WO, t_ = s.t;
+    gravity_ = s.gravity, table_ = s.table, hand_ = s.hand;
   }
 
  private:

@@ -30,6 +30,11 @@ struct Touch {
 
 class ScriptedWorld {
  public:
+  struct Snapshot {
+    Eigen::VectorXd q;
+    RigidTransform<double> X0;
+    double t = 0;
+  };
   explicit ScriptedWorld(std::vector<Touch> script, double lift_from = 1e9)
       : script_(std::move(script)), lift_from_(lift_from) {}
   void reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO) {
@@ -58,6 +63,13 @@ class ScriptedWorld {
       if (t_ >= s.on - 1e-9 && t_ < s.off - 1e-9) out.push_back({s.part});
     return out;
   }
+  Vec3<double> object_velocity() const {
+    return Vec3<double>(0, 0, t_ > lift_from_ && t_ < lift_from_ + 0.5 ? 0.1 : 0.0);
+  }
+  Vec3<double> object_angular_velocity() const { return Vec3<double>::Zero(); }
+  Eigen::VectorXd servo_saturation() const { return Eigen::VectorXd::Zero(q_.size()); }
+  Snapshot snapshot() const { return {q_, X0_, t_}; }
+  void restore(const Snapshot& s) { q_ = s.q, X0_ = s.X0, t_ = s.t; }
   std::vector<std::pair<Side, HandCommand>> commands;
   std::vector<Eigen::VectorXd> targets;  ///< the reset configuration, then every tick's joint targets
   int resets = 0;

@@ -10,6 +10,7 @@ struct Contact {
   double depth = 0, force = 0;
 };
 struct Sim {
+  struct Snapshot {};
   void reset(const Eigen::VectorXd&, const wbgrasp::RigidTransform<double>&) {}
   void set_gravity(bool) {}
   void set_table(bool) {}
@@ -19,6 +20,11 @@ struct Sim {
   double time() const { return 0; }
   Eigen::VectorXd q() const { return {}; }
   wbgrasp::RigidTransform<double> object_pose() const { return {}; }
+  wbgrasp::Vec3<double> object_velocity() const { return wbgrasp::Vec3<double>::Zero(); }
+  wbgrasp::Vec3<double> object_angular_velocity() const { return wbgrasp::Vec3<double>::Zero(); }
+  Eigen::VectorXd servo_saturation() const { return {}; }
+  Snapshot snapshot() const { return {}; }
+  void restore(const Snapshot&) {}
 #ifndef WBGRASP_FAILTEST_KO
   std::vector<Contact> contacts() const { return {}; }
 #endif
