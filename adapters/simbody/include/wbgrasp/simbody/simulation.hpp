@@ -232,7 +232,9 @@ class Simulation {
   /// base joints' force control and level, measured finger forces), the gravity and table
   /// switches, and the contact-event log (the parts touching at the last sample, every event since
   /// reset, the drain mark). Not kept: the integrator's history (CPodes' order, step size and
-  /// Jacobian) and the statistics' counters.
+  /// Jacobian) and the statistics' counters. A snapshot at an instant the integrator had stepped
+  /// past (step_to's end usually is: the state there is interpolated) holds the friction anchors of
+  /// the step after it, as every restart of the integrator does (src/backend/cpodes_stepper.hpp).
   class Snapshot {
    public:
     Snapshot() = default;
