@@ -8,8 +8,8 @@
 // the object is too heavy). Its whole state can be saved and gone back to (snapshot, restore), so
 // that a retry of the hold test (7.3) or of an execution trial (9.3) starts again from a settled
 // grasp instead of wrapping the hands anew. The table stays in every stage, as in the thesis (7.5
-// weighed lifting keyframes with the table removed and kept it); the table and gravity switches
-// are for diagnostics and tests. The Simbody adapter (wbgrasp::simbody::RobotWorld) is one model;
+// considered lifting keyframes with the table removed and rejected that); the table and gravity
+// switches are for diagnostics and tests. The Simbody adapter (wbgrasp::simbody::RobotWorld) is one model;
 // tests of the core may bring small kinematic ones. The pipeline's results always come from a
 // real simulator.
 #pragma once
@@ -71,7 +71,8 @@ concept WorldSnapshots = std::copyable<typename W::Snapshot> &&
 ///   snapshot(), restore(s)    the whole state (W::Snapshot, copyable) and back to it: time, the
 ///                             robot's and the object's positions and speeds, contact state, every
 ///                             servo target and hand controller, the switches; a run from a
-///                             restored snapshot repeats every other run from it
+///                             restored snapshot repeats every other run from it (not
+///                             necessarily the one that went on without a restore)
 template <class W>
 concept World = requires(W& w, const W& cw, const Eigen::VectorXd& q, const RigidTransform<double>& X_WO, bool on,
                          double t, Side side, const HandCommand& command) {
