@@ -1,0 +1,75 @@
+// wbgrasp: when a scene has settled (thesis 9.1): 21 running averages, updated at every control
+// step as x <- 0.9 x + 0.1 v, of the 14 arm angles, the object's position (3) and its orientation
+// as a quaternion (4, each sample's sign chosen nearest the previous one, since q and -q are the
+// same rotation); settled when every average is within its tolerance of the current value.
+//
+// The thesis gives no tolerances and no time-out; ours are fields of SettleTolerances, the time-out
+// is the caller's (the grasp controller's). An exponential average lags a ramp of slope s per
+// sample by 9 s (0.9 s / 0.1), so a joint turning faster than tolerance / 9 per step never reads
+// as settled; on a constant the lag decays as 0.9^n. The averages start at the first sample, where
+// every one equals its value: a detector reports settled only after min_samples updates.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <stdexcept>
+
+#include "wbgrasp/concepts/geometry.hpp"
+
+namespace wbgrasp {
+
+/// How close each running average must be to its current value, and after how many samples.
+struct SettleTolerances {
+  double angle = 1e-3;       ///< rad, each arm angle
+  double position = 5e-4;    ///< m, each coordinate of the object's position
+  double quaternion = 1e-3;  ///< each quaternion component (about 2e-3 rad of rotation)
+  int min_samples = 10;      ///< updates before the detector may say settled
+  double decay = 0.9;        ///< x <- decay x + (1 - decay) v (9.1: 0.9)
+};
+
+/// The 21 running averages of 9.1 and the settled test.
+class SettleDetector {
+ public:
+  explicit SettleDetector(SettleTolerances tol = {}) : tol_(tol) {}
+
+  /// Starts again: the next sample initialises the averages.
+  void reset() { samples_ = 0; }
+
+  /// Adds a sample (the 14 arm angles, right arm first as the caller chooses, and the object pose)
+  /// and returns whether the scene is settled now.
+  bool update(const Eigen::Ref<const Eigen::VectorXd>& arm_angles, const RigidTransform<double>& X_WO) {
+    Eigen::Quaterniond q(X_WO.R);
+    if (samples_ > 0 && q.coeffs().dot(last_q_.coeffs()) < 0) q.coeffs() = -q.coeffs();
+    last_q_ = q;
+    Eigen::VectorXd v(arm_angles.size() + 7);
+    v << arm_angles, X_WO.p, q.coeffs();
+    if (samples_ == 0 || v.size() != average_.size()) {
+      average_ = v;
+      samples_ = 1;
+      settled_ = false;
+      return false;
+    }
+    average_ = tol_.decay * average_ + (1 - tol_.decay) * v;
+    ++samples_;
+    const Eigen::Index n = arm_angles.size();
+    const Eigen::VectorXd e = (average_ - v).cwiseAbs();
+    settled_ = samples_ >= tol_.min_samples && (n == 0 || e.head(n).maxCoeff() <= tol_.angle) &&
+               e.segment<3>(n).maxCoeff() <= tol_.position && e.tail<4>().maxCoeff() <= tol_.quaternion;
+    return settled_;
+  }
+
+  [[nodiscard]] bool settled() const { return settled_; }
+  [[nodiscard]] int samples() const { return samples_; }
+  /// The averages: arm angles, position, quaternion (x, y, z, w).
+  [[nodiscard]] const Eigen::VectorXd& averages() const { return average_; }
+
+ private:
+  SettleTolerances tol_;
+  Eigen::VectorXd average_;
+  Eigen::Quaterniond last_q_ = Eigen::Quaterniond::Identity();
+  int samples_ = 0;
+  bool settled_ = false;
+};
+
+}  // namespace wbgrasp
