@@ -1,7 +1,7 @@
 // The keyframe cost of 7.1: each term on its own (zero at the recorded contact, positive off it,
 // the 1.27 mm limit and the exemption down to a desired depth, the linear table term), and the
 // whole cost on the shipped humanoid at the palm-top template's own keyframes.
-#include "wbgrasp/adjustment/keyframe_cost.hpp"
+#include "wbgrasp/control/keyframe_cost.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,5 +1,7 @@
 // wbgrasp: the keyframe cost of thesis 7.1, term by term, and the cost of one keyframe over arm
-// angles and object pose that keyframe adjustment minimises.
+// angles and object pose that keyframe adjustment minimises (adjustment/) and whose terms 1-4 the
+// grasp controller's two phases minimise (7.4, control/grasp_controller.hpp). It lives in control/
+// because both use it: the controller sits below adjustment, whose loops run it.
 //
 // A keyframe asks for contacts (demonstration/keyframe.hpp): for each, a point on the object (ch. 6
 // mapped it onto the new object), a point on the body part or the table, their relative orientation

@@ -1,0 +1,326 @@
+// wbgrasp: the grasp controller of thesis 7.4 and 9.1, generic over the World concept.
+//
+// It moves the arms so that the object goes where a target keyframe wants it and every contact
+// gets its force, coping with grasps that shift. Every control period (a fixed period of simulated
+// time, GraspControllerOptions::period) it
+//   1. samples the world: configuration, object pose, contacts, each hand's knuckle contact;
+//   2. finds the controlling parts among the touching ones (7.4.1, control/controlling_parts.hpp);
+//   3. copies the target keyframe and updates the controlling parts' contacts to the current ones
+//      (9.1), keeping the target's desired distance of each part (the depth adjustment chose);
+//   4. phase 1 (7.4.1): minimises terms 1-4 of the keyframe cost (no collision term) over the 14
+//      arm angles, the object pose following the controlling parts (their current relative poses;
+//      with no controlling part the object stays where it is): the pose that best fits the target;
+//   5. phase 2 (7.4.2): fixes the object a small step from its current pose toward that pose (at
+//      most step_translation and step_rotation per period: the thesis's "slightly") and minimises
+//      terms 1 and 4 over the arm angles with the contacts at their desired distances: a desired
+//      distance inside the object makes the servo press (3.3.1), which is where the force comes from;
+//   6. sets the arm servos' targets to the result; the hands follow the target's hand commands.
+// Both minimisations start from the current arm angles and ignore collisions (9.1).
+//
+// Settling (9.1): the 21 running averages of control/settle_detector.hpp, sampled every period;
+// drive() moves to the next target when they settle, or gives up at a time-out (the thesis has
+// none: an object lying still on the floor settles too).
+//
+// Cost per period: two minimisations of at most max_evaluations cost evaluations each, every
+// evaluation one forward kinematics and O(contacts) work; plus the world's step over the period.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "wbgrasp/control/keyframe_cost.hpp"
+#include "wbgrasp/concepts/optimizer.hpp"
+#include "wbgrasp/concepts/robot.hpp"
+#include "wbgrasp/concepts/world.hpp"
+#include "wbgrasp/control/controlling_parts.hpp"
+#include "wbgrasp/control/settle_detector.hpp"
+#include "wbgrasp/demonstration/record_demonstration.hpp"
+#include "wbgrasp/geometry/placed_object.hpp"
+
+namespace wbgrasp {
+
+/// Settings of the grasp controller (ours; the thesis gives no numbers).
+struct GraspControllerOptions {
+  double period = 0.02;             ///< s of simulated time between control steps
+  double step_translation = 0.005;  ///< m per period the object's target moves toward phase 1's pose
+  double step_rotation = 0.05;      ///< rad per period, likewise
+  KeyframeCostWeights weights{};    ///< terms 1-4 of both phases (the collision and table terms are not used)
+  SettleTolerances settle{};        ///< when drive() calls the scene settled
+};
+
+/// What one control step did.
+struct ControlStep {
+  double time = 0;                      ///< s, the world's time when it sampled
+  std::vector<BodyPart> touching;       ///< robot parts and the table touching the object
+  std::vector<BodyPart> controlling;    ///< the controlling parts (7.4.1)
+  RigidTransform<double> X_WO;          ///< the object's pose when sampled
+  RigidTransform<double> X_WO_target;   ///< phase 1's object pose
+  RigidTransform<double> X_WO_step;     ///< phase 2's fixed object pose
+  Eigen::VectorXd q_servo;              ///< the servo targets set (whole configuration; hands as sampled)
+  double phase1_cost = 0, phase2_cost = 0;
+  int evaluations = 0;  ///< cost evaluations of both phases
+};
+
+/// How a drive to a target ended.
+struct DriveResult {
+  bool settled = false;        ///< the 21 averages settled before the time-out
+  double time = 0;             ///< s of simulated time it ran
+  int steps = 0;               ///< control steps
+  long evaluations = 0;        ///< cost evaluations
+  double max_saturation = 0;   ///< the largest arm servo saturation sampled (0..1)
+  ControlStep last;            ///< the last control step
+};
+
+namespace detail {
+
+/// Phase 1's cost (7.4.1): terms 1-4 over the arm angles, the object pose following the
+/// controlling parts.
+template <GraspingRobot R>
+class PhaseOneCost {
+  using traits = robot_traits<R>;
+
+ public:
+  PhaseOneCost(const R& robot, const Eigen::VectorXd& q_now, const Keyframe& target, const KeyframeTargets& targets,
+               std::span<const KeyframeContact> attached, std::span<const BodyPart> controlling,
+               const RigidTransform<double>& X_WO_now, const KeyframeCostWeights& w)
+      : robot_(&robot),
+        q_(q_now),
+        q_target_(target.q),
+        X_target_(target.X_WO),
+        targets_(&targets),
+        attached_(attached),
+        controlling_(controlling),
+        X_now_(X_WO_now),
+        w_(w),
+        data_(traits::make_data(robot)) {
+    std::size_t k = 0;
+    for (Side s : KeyframeCost<R>::arm_sides)
+      for (Eigen::Index i : traits::arm_q_indices(robot, s)) arm_[k++] = i;
+  }
+  [[nodiscard]] Eigen::VectorXd configuration(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd q = q_;
+    for (std::size_t k = 0; k < arm_.size(); ++k) q[arm_[k]] = x[static_cast<Eigen::Index>(k)];
+    return q;
+  }
+  /// The object pose the controlling parts put it at for arm angles x (the current pose if none).
+  RigidTransform<double> object_pose(const Eigen::VectorXd& x) {
+    traits::forward_kinematics(*robot_, data_, configuration(x));
+    const auto X = object_pose_from_parts(attached_, controlling_,
+                                          [&](BodyPart p) { return traits::body_part_pose(*robot_, data_, p); });
+    return X ? *X : X_now_;
+  }
+  double operator()(const Eigen::VectorXd& x) {
+    const RigidTransform<double> X = object_pose(x);  // forward kinematics done
+    double arm = 0;
+    for (std::size_t k = 0; k < arm_.size(); ++k) {
+      const double d = x[static_cast<Eigen::Index>(k)] - q_target_[arm_[k]];
+      arm += d * d;
+    }
+    double pos = 0, ori = 0, dist = 0;
+    for (const KeyframeContact& c : targets_->contacts) {
+      const RigidTransform<double> X_WP = traits::body_part_pose(*robot_, data_, c.part);
+      const Vec3<double> p_O = X * c.p_O, n = X.R * c.n_O, p_P = X_WP * c.p_P;
+      pos += contact_position_cost(p_O, n, p_P);
+      ori += orientation_cost(Mat3<double>(X_WP.R.transpose() * X.R), c.R_PO);
+      dist += contact_distance_cost(c.desired(), contact_normal_distance(p_O, n, p_P));
+    }
+    return w_.arm * arm + w_.object_position * object_position_cost(X.p, X_target_.p) +
+           w_.object_orientation * orientation_cost(X.R, X_target_.R) + w_.contact_position * pos +
+           w_.contact_orientation * ori + w_.contact_distance * dist;
+  }
+
+ private:
+  const R* robot_;
+  Eigen::VectorXd q_, q_target_;
+  RigidTransform<double> X_target_;
+  const KeyframeTargets* targets_;
+  std::span<const KeyframeContact> attached_;
+  std::span<const BodyPart> controlling_;
+  RigidTransform<double> X_now_;
+  KeyframeCostWeights w_;
+  robot_data_t<R> data_;
+  std::array<Eigen::Index, 2 * arm_joint_count> arm_{};
+};
+
+/// The pose a bounded step from X toward X_goal.
+inline RigidTransform<double> step_toward(const RigidTransform<double>& X, const RigidTransform<double>& X_goal,
+                                          double max_translation, double max_rotation) {
+  RigidTransform<double> out;
+  const Vec3<double> d = X_goal.p - X.p;
+  out.p = d.norm() > max_translation ? Vec3<double>(X.p + d * (max_translation / d.norm())) : X_goal.p;
+  const Eigen::AngleAxisd aa(Mat3<double>(X_goal.R * X.R.transpose()));
+  const double a = std::min(aa.angle(), max_rotation);
+  out.R = Eigen::AngleAxisd(a, aa.axis()).toRotationMatrix() * X.R;
+  return out;
+}
+
+}  // namespace detail
+
+/// The grasp controller (file comment), for one robot and one object.
+/// @tparam R a GraspingRobot in double
+/// @tparam O an Optimizer (concepts/optimizer.hpp) for both phases, e.g. NloptMinimizer with a
+///           gradient method and a small evaluation budget
+template <GraspingRobot R, class O>
+class GraspController {
+  using traits = robot_traits<R>;
+
+ public:
+  GraspController(const R& robot, const PlacedObject& object, O optimizer, GraspControllerOptions options = {})
+      : robot_(&robot),
+        object_(&object),
+        optimizer_(std::move(optimizer)),
+        options_(options),
+        data_(traits::make_data(robot)),
+        X_OM_(object.X_WO().inverse() * object.X_WM) {}
+
+  [[nodiscard]] const GraspControllerOptions& options() const { return options_; }
+
+  /// The target's hand commands: each hand's preshape and grasp, at `force` when given, else the
+  /// target's own level.
+  template <World W>
+  void command_hands(W& world, const Keyframe& target, std::optional<GraspForce> force = std::nullopt) const {
+    for (Side s : both_sides) {
+      const HandState& h = target.hands[index_of(s)];
+      world.command_hand(s, HandCommand{h.preshape, h.grasping, force.value_or(h.force)});
+    }
+  }
+
+  /// The world now, as a keyframe would record it (4.3): configuration, object pose, contacts
+  /// (obstacles left out), each hand's knuckle contact, the touching parts.
+  template <World W>
+  [[nodiscard]] DemoSample sample(const W& world) {
+    return sample_world(*robot_, data_, world, object_->model, X_OM_, std::array<HandCommand, 2>{});
+  }
+
+  /// One control step toward `target` (steps 1-6 of the file comment); does not advance time.
+  template <World W>
+  ControlStep step(W& world, const Keyframe& target) {
+    const DemoSample now = sample(world);
+    ControlStep out;
+    out.time = now.time;
+    out.X_WO = now.X_WO;
+    out.touching = detail::parts_of(now.touching);
+    std::vector<BodyPart> robot_touching;
+    for (BodyPart p : out.touching)
+      if (side_of(p) || p == BodyPart::torso || p == BodyPart::head) robot_touching.push_back(p);
+    out.controlling = controlling_parts(robot_touching);
+
+    // the target's contacts, the controlling parts' replaced by the current ones (their desired
+    // distances kept), and the current contacts the object follows in phase 1
+    KeyframeTargets targets = keyframe_targets(target);
+    std::vector<KeyframeContact> attached;
+    for (BodyPart p : out.controlling) {
+      std::optional<double> desired;
+      for (const KeyframeContact& c : targets.contacts)
+        if (c.part == p) desired = desired ? std::min(*desired, c.desired()) : c.desired();
+      std::erase_if(targets.contacts, [&](const KeyframeContact& c) { return c.part == p; });
+      auto add = [&](KeyframeContact c) {
+        attached.push_back(c);
+        c.desired_distance = desired.value_or(c.distance);
+        targets.contacts.push_back(c);
+      };
+      if (side_of(p) && p == hand_part(*side_of(p)))
+        add(now.knuckle[index_of(*side_of(p))]);
+      else
+        for (const KeyframeContact& c : now.contacts)
+          if (c.part == p) add(c);
+    }
+
+    // phase 1: where the object should go
+    detail::PhaseOneCost<R> p1(*robot_, now.q, target, targets, attached, out.controlling, now.X_WO, options_.weights);
+    const BoxBounds bounds = arm_bounds();
+    const Eigen::VectorXd x0 = arm_vector(now.q);
+    const MinimizationResult r1 = optimizer_.minimize(p1, bounds, x0);
+    out.X_WO_target = p1.object_pose(r1.x);
+    out.phase1_cost = r1.cost;
+
+    // phase 2: the arms that press the contacts at their desired depths, the object a step on
+    out.X_WO_step =
+        detail::step_toward(now.X_WO, out.X_WO_target, options_.step_translation, options_.step_rotation);
+    KeyframeCostOptions o;
+    o.weights = options_.weights;
+    o.weights.object_position = o.weights.object_orientation = 0;
+    o.collisions = false;
+    Eigen::VectorXd q_ref = now.q;
+    for (Eigen::Index i : arm_indices_()) q_ref[i] = target.q[i];
+    targets.avoid_table = false;
+    KeyframeCost<R> p2(*robot_, *object_, q_ref, out.X_WO_step, targets, true, o);
+    const MinimizationResult r2 = optimizer_.minimize(p2, bounds, x0);
+    out.phase2_cost = r2.cost;
+    out.q_servo = p2.configuration(r2.x).first;
+    for (Eigen::Index i : hand_indices_()) out.q_servo[i] = now.q[i];
+    out.evaluations = r1.evaluations + r2.evaluations;
+    world.set_joint_targets(out.q_servo);
+    return out;
+  }
+
+  /// Drives the world toward `target` until the scene settles or `timeout` seconds of simulated
+  /// time pass: commands the hands, then control steps every period.
+  template <World W>
+  DriveResult drive(W& world, const Keyframe& target, double timeout, std::optional<GraspForce> force = std::nullopt) {
+    command_hands(world, target, force);
+    SettleDetector settle(options_.settle);
+    DriveResult out;
+    const double t0 = world.time();
+    while (true) {
+      out.last = step(world, target);
+      ++out.steps;
+      out.evaluations += out.last.evaluations;
+      world.step_to(world.time() + options_.period);
+      const Eigen::VectorXd sat = world.servo_saturation();
+      for (Eigen::Index i : arm_indices_()) out.max_saturation = std::max(out.max_saturation, sat[i]);
+      const Eigen::VectorXd q = world.q();
+      if (settle.update(arm_vector(q), world.object_pose())) {
+        out.settled = true;
+        break;
+      }
+      if (world.time() - t0 >= timeout) break;
+    }
+    out.time = world.time() - t0;
+    return out;
+  }
+
+ private:
+  [[nodiscard]] std::array<Eigen::Index, 2 * arm_joint_count> arm_indices_() const {
+    std::array<Eigen::Index, 2 * arm_joint_count> a{};
+    std::size_t k = 0;
+    for (Side s : KeyframeCost<R>::arm_sides)
+      for (Eigen::Index i : traits::arm_q_indices(*robot_, s)) a[k++] = i;
+    return a;
+  }
+  [[nodiscard]] std::vector<Eigen::Index> hand_indices_() const {
+    std::vector<Eigen::Index> h;
+    for (Side s : both_sides)
+      for (Eigen::Index i : traits::hand_q_indices(*robot_, s)) h.push_back(i);
+    return h;
+  }
+  [[nodiscard]] Eigen::VectorXd arm_vector(const Eigen::VectorXd& q) const {
+    Eigen::VectorXd x(2 * static_cast<Eigen::Index>(arm_joint_count));
+    const auto a = arm_indices_();
+    for (std::size_t k = 0; k < a.size(); ++k) x[static_cast<Eigen::Index>(k)] = q[a[k]];
+    return x;
+  }
+  [[nodiscard]] BoxBounds arm_bounds() const {
+    BoxBounds b{Eigen::VectorXd(2 * static_cast<Eigen::Index>(arm_joint_count)),
+                Eigen::VectorXd(2 * static_cast<Eigen::Index>(arm_joint_count))};
+    const auto a = arm_indices_();
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      b.lower[static_cast<Eigen::Index>(k)] = traits::lower_limits(*robot_)[a[k]];
+      b.upper[static_cast<Eigen::Index>(k)] = traits::upper_limits(*robot_)[a[k]];
+    }
+    return b;
+  }
+
+  const R* robot_;
+  const PlacedObject* object_;
+  O optimizer_;
+  GraspControllerOptions options_;
+  robot_data_t<R> data_;
+  RigidTransform<double> X_OM_;
+};
+
+}  // namespace wbgrasp
