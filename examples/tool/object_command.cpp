@@ -9,7 +9,9 @@
 // robot at rest (the placement check world settle and demo record make): one that cannot is a bad
 // file too ("<file>: <field>: cannot be placed: <reason>"), and each record names the robot.
 //
-// `object random` writes DIR/random-001.json ... (the number has at least 3 digits, more when N >
+// `object random` draws as random_objects.hpp says (the thesis's rules, then ours: unstable
+// objects are redrawn, and each footprint is kept on the table top with a 2 cm margin; --help
+// says both). It writes DIR/random-001.json ... (the number has at least 3 digits, more when N >
 // 999), creating DIR if needed and replacing files of the same names. Each file is written
 // atomically; if a write fails, the tool stops there with exit code 1: the files before it are
 // complete, the failed one is absent (or left as it was), and no temporary file remains.
@@ -159,6 +161,30 @@ struct RandomOptions {
   bool json = false;
 };
 
+/// The --help footer of `object random`: the thesis's rules and ours, with the generator's defaults.
+std::string random_rules_help() {
+  const RandomObjectSettings s;
+  char text[1400];
+  std::snprintf(
+      text, sizeof text,
+      "Thesis 5.6.2: %d-%d primitives of %.1f-%.1f mm bounding dimensions in a line along world x, y or z, yaw in "
+      "+-%.0f deg, tipped to rest under gravity; upright objects with a sphere at the bottom, or a bottom face "
+      "under %g of the bounding-box footprint, are eliminated and redrawn.\n"
+      "Our rules on top (objects are never shrunk):\n"
+      "  rolling: an object whose resting pose is not statically stable (its centre of mass must project at "
+      "least %.0f mm inside a support polygon of positive area: so never a lone sphere, a cylinder lying on its "
+      "side with nothing flat beneath, or an object balanced on an edge) is redrawn, not re-rested;\n"
+      "  table: its whole footprint at rest (its world bounding box projected on the table) stays on the %.1f x "
+      "%.1f m table top at least %.0f mm inside every edge: the centre of mass is drawn in x [%.2f, %.2f], y "
+      "[%.2f, %.2f] m where the footprint fits so, shifted to the nearest fitting position where it does not; an "
+      "object that fits nowhere on the table is redrawn.\n"
+      "So every object rests where its file puts it, inside the table top.",
+      s.min_primitives, s.max_primitives, s.min_dimension * 1e3, s.max_dimension * 1e3, rad_to_deg(s.max_yaw),
+      s.min_bottom_area_fraction, s.min_support_margin * 1e3, 2 * s.table.half_width, s.table.depth,
+      s.table_margin * 1e3, s.com_xy_min.x(), s.com_xy_max.x(), s.com_xy_min.y(), s.com_xy_max.y());
+  return text;
+}
+
 int run_random(const RandomOptions& opt) {
   if (opt.count < 1 || opt.count > max_random_count) {
     report("--count: must be from 1 to " + std::to_string(max_random_count) + ", got " + std::to_string(opt.count));
@@ -233,6 +259,7 @@ void add_object_command(CLI::App& app, std::function<int()>& action) {
       "random",
       "Generate random test objects (thesis 5.6.2) into DIR/random-001.json ...; the same seed gives the same "
       "files, byte for byte");
+  random_cmd->footer(random_rules_help());
   random_cmd->add_option("--count", random->count, "Number of objects, 1 to 1000000")->required();
   random_cmd->add_option("--seed", random->seed, "Seed of the generator")->capture_default_str();
   random_cmd->add_option("--out", random->out, "Directory to write to (created if needed)")

@@ -23,15 +23,38 @@
 //   5. a vertical object that breaks an elimination rule is thrown away and steps 1-4 are redrawn
 //      (so vertical objects end up rarer than 1 in 3);
 //   6. the object is settled with rest_on_table (it tips if it would);
-//   7. its centre of mass is put at an x, y uniform in the box [com_xy_min, com_xy_max].
-// Object i of a seed depends only on (seed, i): its engine is seeded from both.
+//   7. our rolling rule: an object whose resting pose is not statically stable is thrown away and
+//      steps 1-6 are redrawn. Stable means rest_on_table converged and the centre of mass projects
+//      into the support polygon at least min_support_margin (5 mm) inside its boundary, which needs a
+//      support polygon of positive area. So a lone sphere (point contact), a cylinder lying on its
+//      side with nothing flat beneath (line contact: it would roll), any object on a curved surface
+//      only, and any object balanced on an edge or nearly so, are redrawn, never re-rested: redrawing
+//      keeps the drawn shape, line and yaw rules exactly the thesis's for the objects kept, needs no
+//      search for another stable pose, and is as deterministic as the rest of the stream;
+//   8. our table rule: the object's whole footprint, its world axis-aligned bounding box at rest
+//      projected on the table (it contains the convex hull of its projection and so the support
+//      region; it is also what the placement check of world settle tests), must fit on the table
+//      top `table` with table_margin (2 cm) to every edge. The centre of mass's x and y are drawn
+//      (one uniform number each) in the intersection of the region [com_xy_min, com_xy_max] with the
+//      positions that keep the footprint so on the table, i.e. the placement is shifted as little
+//      as the object needs; where that intersection is empty but the footprint fits elsewhere on
+//      the table, the placement is the fitting position nearest the region; an object whose
+//      footprint cannot fit on the table at all (it is longer than the table top less the margins)
+//      is thrown away and steps 1-7 are redrawn. Objects are never shrunk: the size rules stay the
+//      thesis's.
+// Object i of a seed depends only on (seed, i): its engine is seeded from both. A draw thrown away
+// by any rule is counted (RandomObjectDraw::eliminated, unstable, too_large); after max_draws the
+// last draw is kept whatever it broke (only with settings that eliminate everything).
 //
 // Choices the thesis leaves open: the bounding box of rule 2 is the object's own, in its model
 // axes (yaw does not change it); which end of the line is the bottom follows the primitive order;
-// the x, y region is ours (in front of the robot, within both hands' reach), and so is the
-// tipping model (rest_on_table, a geometric approximation of the simulator's physics).
+// the x, y region is ours (in front of the robot, within both hands' reach), and so are the
+// tipping model (rest_on_table, a geometric approximation of the simulator's physics) and rules 7
+// and 8 (the thesis's simulated objects could roll away or overhang; ours must rest where the
+// file puts them, on the table top).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -41,6 +64,7 @@
 
 #include "wbgrasp/detail/splitmix.hpp"
 #include "wbgrasp/geometry/resting_pose.hpp"
+#include "wbgrasp/geometry/table.hpp"
 
 namespace wbgrasp {
 
@@ -59,8 +83,17 @@ struct RandomObjectSettings {
   Eigen::Vector2d com_xy_max{0.10, 0.40};
   bool eliminate_unstable = true;          ///< apply the two elimination rules to vertical objects
   double min_bottom_area_fraction = 0.25;  ///< rule 2: bottom face area over bounding-box footprint
-  int max_draws = 100000;                  ///< per object, before giving up on the rules
-  RestRequest rest;                        ///< how objects tip (rest_on_table)
+  /// Our rolling rule (step 7 at the top): redraw objects whose centre of mass projects less than
+  /// min_support_margin, m, inside their support polygon at rest. Ours, not the thesis's.
+  bool eliminate_rolling = true;
+  double min_support_margin = 0.005;
+  /// Our table rule (step 8 at the top): keep the footprint (the world bounding box at rest) on
+  /// `table`, table_margin, m, inside each edge. Ours, not the thesis's.
+  bool fit_table = true;
+  Table table;
+  double table_margin = 0.02;
+  int max_draws = 100000;  ///< per object, before giving up on the rules
+  RestRequest rest;        ///< how objects tip (rest_on_table)
 };
 
 /// The world axis the line through an object's primitives starts along.
@@ -73,8 +106,10 @@ struct RandomObjectDraw {
   double roll = 0;                                ///< rad, turn of a horizontal line about itself: 0 or pi/2
   double yaw = 0;                                 ///< rad, about world z
   Vec3<double> start_rpy = Vec3<double>::Zero();  ///< rad, the orientation before settling
-  int eliminated = 0;                             ///< draws thrown away by the elimination rules before this one
-  RestResult rest;                                ///< how it settled
+  int eliminated = 0;  ///< draws thrown away by the thesis's elimination rules before this one
+  int unstable = 0;    ///< draws thrown away by the rolling rule (step 7) before this one
+  int too_large = 0;   ///< draws thrown away by the table rule (step 8) before this one
+  RestResult rest;     ///< how it settled
 };
 
 namespace detail {
@@ -126,9 +161,45 @@ inline Mat3<double> start_rotation(LineAxis line, double roll, double yaw) {
   return AA(yaw, Vec3<double>::UnitZ()).toRotationMatrix() * R_line;
 }
 
+/// Whether a resting pose is statically stable by our rolling rule (step 7 at the top of this
+/// header): rest_on_table converged on a support polygon of positive area (at least three contact
+/// points) with the centre of mass's projection at least `min_margin`, m, inside its boundary. A
+/// point (a sphere) or a line (a lying cylinder) of contact never is.
+inline bool rests_stably(const RestResult& r, double min_margin = 0.005) {
+  return r.converged && r.support_polygon.size() >= 3 && r.support_margin >= min_margin;
+}
+
+/// The centre-of-mass positions, world x and y, that keep a footprint on the table top with
+/// `margin` to every edge: for a footprint reaching from com + lo to com + hi (lo <= 0 <= hi, the
+/// world bounding box at rest relative to the centre of mass), the box [min, max]; empty (some
+/// min > max) when the footprint is too large for the table.
+struct FootprintRange {
+  Eigen::Vector2d min, max;
+  [[nodiscard]] bool empty() const { return min.x() > max.x() || min.y() > max.y(); }
+};
+
+inline FootprintRange footprint_range(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Table& table,
+                                      double margin) {
+  return {Eigen::Vector2d(-table.half_width + margin, margin) - lo,
+          Eigen::Vector2d(table.half_width - margin, table.depth - margin) - hi};
+}
+
+namespace detail {
+
+/// One coordinate of the placement (step 8): u in [0, 1) mapped onto the intersection of the
+/// region [r_lo, r_hi] with the fitting range [f_lo, f_hi]; where they do not meet, the end of the
+/// fitting range nearest the region.
+inline double place_in(double u, double r_lo, double r_hi, double f_lo, double f_hi) {
+  const double lo = std::max(r_lo, f_lo), hi = std::min(r_hi, f_hi);
+  if (lo <= hi) return std::min(hi, lo + (hi - lo) * u);
+  return f_hi < r_lo ? f_hi : f_lo;
+}
+
+}  // namespace detail
+
 /// Object `index` (0-based) of the random set of `seed`: drawn, checked, settled and placed as in
 /// the top of this header. Named "random-NNN" with NNN = index + 1.
-/// Complexity: a few draws, plus one rest_on_table.
+/// Complexity: a few draws, each with one rest_on_table.
 /// Thesis 5.6.2.
 inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64_t seed, int index) {
   std::mt19937_64 rng(detail::splitmix64(detail::splitmix64(seed) + static_cast<std::uint64_t>(index)));
@@ -136,6 +207,7 @@ inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64
   ObjectModel& m = d.model;
   m.density = s.density;
   for (int draw = 0;; ++draw) {
+    const bool last = draw + 1 >= s.max_draws;  // settings that eliminate everything: keep the last draw
     m.primitives.clear();
     const int count = detail::uniform_int(rng, s.min_primitives, s.max_primitives);
     auto dim = [&] { return detail::uniform(rng, s.min_dimension, s.max_dimension); };
@@ -159,19 +231,43 @@ inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64
     d.line = static_cast<LineAxis>(detail::uniform_int(rng, 0, 2));
     d.roll = d.line == LineAxis::z ? 0.0 : detail::uniform_int(rng, 0, 1) * (std::numbers::pi / 2);
     d.yaw = detail::uniform(rng, -s.max_yaw, s.max_yaw);
-    if (d.line != LineAxis::z || !s.eliminate_unstable || passes_elimination_rules(m, s.min_bottom_area_fraction))
-      break;
-    if (draw + 1 >= s.max_draws) break;  // settings that eliminate everything: keep the last draw
-    ++d.eliminated;
+    if (d.line == LineAxis::z && s.eliminate_unstable && !passes_elimination_rules(m, s.min_bottom_area_fraction) &&
+        !last) {
+      ++d.eliminated;
+      continue;
+    }
+
+    d.start_rpy = rpy_from_rotation(start_rotation(d.line, d.roll, d.yaw));
+    m.placement = TablePlacement{};  // every draw tips from the same place
+    m.placement.rpy = d.start_rpy;
+    d.rest = rest_on_table(m, s.rest);
+    if (s.eliminate_rolling && !rests_stably(d.rest, s.min_support_margin) && !last) {
+      ++d.unstable;
+      continue;
+    }
+    m.placement = d.rest.placement;
+
+    // the footprint at rest, relative to the centre of mass (at rest.placement.position_xy)
+    const AlignedBox3<double> box = bounding_box(m, d.rest.X_WM);
+    const Eigen::Vector2d com = d.rest.placement.position_xy;
+    const FootprintRange fit =
+        footprint_range(box.min().head<2>() - com, box.max().head<2>() - com, s.table, s.table_margin);
+    const bool fits = !s.fit_table || !fit.empty();
+    if (!fits && !last) {
+      ++d.too_large;
+      continue;
+    }
+    const double ux = detail::uniform01(rng);
+    const double uy = detail::uniform01(rng);
+    if (fits && s.fit_table) {
+      m.placement.position_xy = {detail::place_in(ux, s.com_xy_min.x(), s.com_xy_max.x(), fit.min.x(), fit.max.x()),
+                                 detail::place_in(uy, s.com_xy_min.y(), s.com_xy_max.y(), fit.min.y(), fit.max.y())};
+    } else {
+      m.placement.position_xy = {s.com_xy_min.x() + (s.com_xy_max.x() - s.com_xy_min.x()) * ux,
+                                 s.com_xy_min.y() + (s.com_xy_max.y() - s.com_xy_min.y()) * uy};
+    }
+    break;
   }
-
-  d.start_rpy = rpy_from_rotation(start_rotation(d.line, d.roll, d.yaw));
-  m.placement.rpy = d.start_rpy;
-
-  d.rest = rest_on_table(m, s.rest);
-  m.placement = d.rest.placement;
-  m.placement.position_xy = {detail::uniform(rng, s.com_xy_min.x(), s.com_xy_max.x()),
-                             detail::uniform(rng, s.com_xy_min.y(), s.com_xy_max.y())};
   d.rest.placement.position_xy = m.placement.position_xy;
   d.rest.X_WM = table_pose(m);
 
@@ -180,21 +276,22 @@ inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64
   m.name = name;
   char turn[40] = "";
   if (d.line != LineAxis::z) std::snprintf(turn, sizeof turn, ", turned %.0f deg about itself", rad_to_deg(d.roll));
-  char text[360];
+  char text[512];
   std::snprintf(text, sizeof text,
                 "Random test object (thesis 5.6.2), seed %llu, object %d: %zu primitive(s) in a line along world "
-                "%s%s, yaw %.1f deg; %s; %d draw(s) eliminated before it.",
+                "%s%s, yaw %.1f deg; %s; draws thrown away before it: %d by the elimination rules, %d that would "
+                "roll, %d too large for the table.",
                 static_cast<unsigned long long>(seed), index + 1, m.primitives.size(), detail::line_name(d.line), turn,
                 rad_to_deg(d.yaw),
                 d.rest.tipped ? (d.rest.converged ? "tipped over to rest" : "tipping stopped at the step cap")
                               : "stands as placed",
-                d.eliminated);
+                d.eliminated, d.unstable, d.too_large);
   m.description = text;
   return d;
 }
 
 /// The first `count` objects of the random set of `seed` (thesis 5.6.2): random_object(s, seed, i)
-/// for i = 0 .. count-1, so a longer set extends a shorter one. Complexity O(count) rest_on_table calls.
+/// for i = 0 .. count-1, so a longer set extends a shorter one. Complexity O(count) draws.
 inline std::vector<ObjectModel> random_objects(const RandomObjectSettings& s, std::uint64_t seed, int count) {
   std::vector<ObjectModel> out;
   out.reserve(static_cast<std::size_t>(std::max(0, count)));
