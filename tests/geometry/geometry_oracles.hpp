@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -304,6 +305,68 @@ double minkowski_oracle(const A& a, const RigidTransform<double>& X_WA, const B&
   }
   if (best_n) *best_n = best;
   return fb;
+}
+
+// ---- resting on the table -------------------------------------------------------------------
+
+/// World points where the exact object, posed by X_WM, is within tol of the table z = 0: box
+/// corners, dense rim points of cylinders and their exact lowest rim points, the lowest point of
+/// each sphere. Independent of the sample rest_on_table uses.
+inline std::vector<Vec3<double>> contact_points(const ObjectModel& m, const RigidTransform<double>& X_WM, double tol) {
+  std::vector<Vec3<double>> out;
+  const auto X_MP = primitive_poses(m);
+  for (std::size_t i = 0; i < m.primitives.size(); ++i) {
+    const RigidTransform<double> X_WP = X_WM * X_MP[i];
+    std::vector<Vec3<double>> pts;
+    if (const auto* s = std::get_if<Sphere>(&m.primitives[i])) {
+      pts.push_back(X_WP.p - Vec3<double>(0, 0, s->radius));
+    } else if (const auto* c = std::get_if<Cylinder>(&m.primitives[i])) {
+      for (double side : {-1.0, 1.0}) {
+        for (int k = 0; k < 1024; ++k) {
+          const double a = 2 * std::numbers::pi * k / 1024;
+          pts.push_back(X_WP * Vec3<double>(c->radius * std::cos(a), c->radius * std::sin(a), side * c->half_length));
+        }
+        const Vec3<double> down = -X_WP.R.row(2).transpose();
+        if (down.head<2>().norm() > 1e-9)
+          pts.push_back(X_WP * (Vec3<double>(0, 0, side * c->half_length) +
+                                c->radius * Vec3<double>(down.x(), down.y(), 0) / down.head<2>().norm()));
+      }
+    } else {
+      const Vec3<double> h = std::get<Box>(m.primitives[i]).half_extents;
+      for (int k = 0; k < 8; ++k)
+        pts.push_back(X_WP * Vec3<double>(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
+    }
+    for (const Vec3<double>& p : pts)
+      if (p.z() <= tol) out.push_back(p);
+  }
+  return out;
+}
+
+/// Brute force: g is in the convex hull of the points' x, y (less `slack`) iff no horizontal
+/// direction has every point more than `slack` behind g.
+inline bool inside_support(const std::vector<Vec3<double>>& pts, const Vec3<double>& g, double slack) {
+  for (int k = 0; k < 360; ++k) {
+    const double a = 2 * std::numbers::pi * k / 360;
+    const Eigen::Vector2d u(std::cos(a), std::sin(a));
+    double best = -1e9;
+    for (const Vec3<double>& p : pts) best = std::max(best, (p.head<2>() - g.head<2>()).dot(u));
+    if (best < -slack) return false;
+  }
+  return true;
+}
+
+/// Brute force: how far g lies inside the convex hull of the points' x, y (negative outside): the
+/// least, over 720 horizontal directions u, of the points' farthest reach beyond g along u.
+inline double support_depth(const std::vector<Vec3<double>>& pts, const Vec3<double>& g) {
+  double depth = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 720; ++k) {
+    const double a = 2 * std::numbers::pi * k / 720;
+    const Eigen::Vector2d u(std::cos(a), std::sin(a));
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Vec3<double>& p : pts) best = std::max(best, (p.head<2>() - g.head<2>()).dot(u));
+    depth = std::min(depth, best);
+  }
+  return depth;
 }
 
 }  // namespace wbgrasp::test

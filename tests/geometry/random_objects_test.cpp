@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "geometry_oracles.hpp"
 #include "wbgrasp/geometry.hpp"
 #include "wbgrasp/geometry/random_objects.hpp"
 
@@ -82,34 +83,42 @@ TEST_CASE("random_objects: the same seed gives identical models, another seed ot
 TEST_CASE("random_objects: fixed draws for a fixed seed (guards the platform-independent stream)") {
   // The draws depend only on mt19937_64 and our own mappings, both fully specified, so these hold
   // with every standard library (to rounding, should a compiler fuse a multiply-add). If they
-  // change, the generator's stream changed: update them on purpose, and say so.
+  // change, the generator's stream changed: update them on purpose, and say so. (Updated for the
+  // rolling and table rules, steps 7 and 8: objects 0 and 1 of seed 5 are now the third and
+  // second draws of their streams.)
   const RandomObjectSettings s;
   auto approx = [](double v) { return doctest::Approx(v).epsilon(1e-14); };
   const RandomObjectDraw d0 = random_object(s, 5, 0);
   CHECK(d0.line == LineAxis::x);
-  CHECK(d0.roll == approx(std::numbers::pi / 2));
-  CHECK(d0.yaw == approx(0.19438288275078153));
+  CHECK(d0.roll == 0);
+  CHECK(d0.yaw == approx(-0.2235203618770385));
   CHECK(d0.eliminated == 0);
+  CHECK(d0.unstable == 2);  // two draws that would roll came first
+  CHECK(d0.too_large == 0);
   REQUIRE(d0.model.primitives.size() == 1);
-  CHECK(std::get<Cylinder>(d0.model.primitives[0]).radius == approx(0.096105523586224401));
-  CHECK(std::get<Cylinder>(d0.model.primitives[0]).half_length == approx(0.13527144112096545));
-  CHECK(d0.model.placement.position_xy.x() == approx(-0.027238476782994223));
-  CHECK(d0.model.placement.position_xy.y() == approx(0.39666107240244075));
+  CHECK(std::get<Box>(d0.model.primitives[0]).half_extents.x() == approx(0.13465984884147594));
+  CHECK(std::get<Box>(d0.model.primitives[0]).half_extents.y() == approx(0.01648695104966847));
+  CHECK(std::get<Box>(d0.model.primitives[0]).half_extents.z() == approx(0.092333043598980535));
+  CHECK(d0.model.placement.position_xy.x() == approx(0.094970997837310417));
+  CHECK(d0.model.placement.position_xy.y() == approx(0.27061272459664393));
 
   const RandomObjectDraw d1 = random_object(s, 5, 1);
-  CHECK(d1.line == LineAxis::y);
+  CHECK(d1.line == LineAxis::z);
   CHECK(d1.roll == 0);
-  CHECK(d1.yaw == approx(0.60215295390685153));
+  CHECK(d1.yaw == approx(-0.12387980624636752));
+  CHECK(d1.unstable == 1);
   REQUIRE(d1.model.primitives.size() == 2);
-  CHECK(std::get<Sphere>(d1.model.primitives[0]).radius == approx(0.090756735843572411));
-  CHECK(std::get<Cylinder>(d1.model.primitives[1]).radius == approx(0.10620714069747561));
-  CHECK(std::get<Cylinder>(d1.model.primitives[1]).half_length == approx(0.026009047875116292));
+  CHECK(std::get<Cylinder>(d1.model.primitives[0]).radius == approx(0.049345345767465562));
+  CHECK(std::get<Cylinder>(d1.model.primitives[1]).radius == approx(0.037051027044268069));
+  CHECK(std::get<Cylinder>(d1.model.primitives[1]).half_length == approx(0.029401060923884281));
 
   const RandomObjectDraw d2 = random_object(s, 5, 2);
-  CHECK(d2.line == LineAxis::y);
+  CHECK(d2.line == LineAxis::x);
   CHECK(d2.eliminated == 1);
-  REQUIRE(d2.model.primitives.size() == 1);
-  CHECK(std::get<Cylinder>(d2.model.primitives[0]).radius == approx(0.047999207066588639));
+  CHECK(d2.unstable == 1);
+  CHECK(d2.rest.tipped);
+  REQUIRE(d2.model.primitives.size() == 3);
+  CHECK(std::get<Sphere>(d2.model.primitives[0]).radius == approx(0.051918966579261441));
 }
 
 TEST_CASE("random_objects: every object obeys the thesis's bounds, and every vertical one the elimination rules") {
@@ -127,11 +136,8 @@ TEST_CASE("random_objects: every object obeys the thesis's bounds, and every ver
         CHECK(e <= 0.3048 + 1e-15);  // 12 inches
       }
     CHECK(std::abs(d.yaw) <= std::numbers::pi / 4);
-    CHECK(m.placement.position_xy.x() >= -0.10);
-    CHECK(m.placement.position_xy.x() <= 0.10);
-    CHECK(m.placement.position_xy.y() >= 0.25);
-    CHECK(m.placement.position_xy.y() <= 0.40);
     CHECK(d.rest.converged);
+    CHECK(rests_stably(d.rest));
     const PlacedObject o = place_on_table(m);
     CHECK(o.box_W.min().z() == doctest::Approx(0).scale(1));
     CHECK(o.com_W().head<2>().isApprox(m.placement.position_xy, 1e-12));
@@ -177,7 +183,7 @@ TEST_CASE("random_objects: distribution over 1000 objects") {
   std::map<LineAxis, int> lines;
   std::array<int, 4> counts{};
   std::array<int, 3> shapes{};
-  int tipped = 0, eliminated = 0, rolled = 0, horizontal = 0;
+  int tipped = 0, eliminated = 0, unstable = 0, rolled = 0, horizontal = 0;
   double yaw_sum = 0;
   for (int i = 0; i < 1000; ++i) {
     const RandomObjectDraw d = random_object(s, 2005, i);
@@ -186,23 +192,30 @@ TEST_CASE("random_objects: distribution over 1000 objects") {
     for (const Primitive& p : d.model.primitives) ++shapes[p.index()];
     tipped += d.rest.tipped;
     eliminated += d.eliminated;
+    unstable += d.unstable;
     if (d.line != LineAxis::z) {
       ++horizontal;
       rolled += d.roll != 0;
     }
     yaw_sum += d.yaw;
   }
-  // every line axis and primitive count appears; vertical objects are rarer for the eliminations
+  // Every line axis and primitive count appears. The thesis's eliminations make vertical objects
+  // rarer, but the rolling rule (step 7) redraws horizontal ones more often (lying cylinders and
+  // spheres roll), so vertical ones end up the most common; for the same reason boxes outnumber
+  // cylinders and spheres.
   CHECK(lines[LineAxis::x] > 250);
   CHECK(lines[LineAxis::y] > 250);
-  CHECK(lines[LineAxis::z] > 50);
-  CHECK(lines[LineAxis::z] < lines[LineAxis::x]);
+  CHECK(lines[LineAxis::z] > 250);
+  CHECK(lines[LineAxis::z] > lines[LineAxis::x]);
   CHECK(lines[LineAxis::x] == doctest::Approx(lines[LineAxis::y]).epsilon(0.2));
   CHECK(counts[0] == 0);
-  for (int k = 1; k <= 3; ++k) CHECK(counts[k] > 150);
-  for (int k = 0; k < 3; ++k) CHECK(shapes[k] > 400);
+  for (int k = 1; k <= 3; ++k) CHECK(counts[k] > 250);
+  for (int k = 0; k < 3; ++k) CHECK(shapes[k] > 300);
+  CHECK(shapes[2] > shapes[1]);  // boxes > cylinders
+  CHECK(shapes[1] > shapes[0]);  // cylinders > spheres
   CHECK(rolled == doctest::Approx(horizontal / 2.0).epsilon(0.15));
   CHECK(eliminated > 100);
+  CHECK(unstable > 500);  // the rolling rule redraws most
   CHECK(tipped > 50);
   CHECK(std::abs(yaw_sum / 1000) < 0.1);
 }
@@ -218,11 +231,106 @@ TEST_CASE("random_objects: the README's breakdown of object random --count 100 -
     ++counts[d.model.primitives.size()];
     tipped += d.rest.tipped;
   }
-  CHECK(counts[1] == 35);
-  CHECK(counts[2] == 37);
-  CHECK(counts[3] == 28);
-  CHECK(lines[LineAxis::x] == 44);
-  CHECK(lines[LineAxis::y] == 35);
-  CHECK(lines[LineAxis::z] == 21);
+  CHECK(counts[1] == 29);
+  CHECK(counts[2] == 44);
+  CHECK(counts[3] == 27);
+  CHECK(lines[LineAxis::x] == 34);
+  CHECK(lines[LineAxis::y] == 30);
+  CHECK(lines[LineAxis::z] == 36);
   CHECK(tipped == 28);
+}
+
+namespace {
+
+/// The table rule's oracle: the object as world settle places it (place_on_table, the placement
+/// check's bounding box) lies on the table top with `margin` to every edge; returns the least
+/// distance to an edge.
+double table_clearance(const PlacedObject& o, const Table& t = {}) {
+  const AlignedBox3<double>& b = o.box_W;
+  return std::min({b.min().x() + t.half_width, t.half_width - b.max().x(), b.min().y(), t.depth - b.max().y()});
+}
+
+}  // namespace
+
+TEST_CASE("random_objects: every object of several seeds rests stably with its footprint on the table top") {
+  // Independent oracles: the exact contact points at the pose the file gives (not rest_on_table's
+  // stand-in balls) must surround the centre of mass by the rolling rule's margin (less 1 mm for
+  // the oracle's own sampling); the world bounding box must keep the table rule's margin.
+  const RandomObjectSettings s;
+  int shifted = 0, redrawn_rolling = 0, redrawn_large = 0, tipped = 0;
+  for (std::uint64_t seed : {1u, 2u, 9u, 2005u, 2027u}) {
+    for (int i = 0; i < 200; ++i) {
+      CAPTURE(seed);
+      CAPTURE(i);
+      const RandomObjectDraw d = random_object(s, seed, i);
+      const PlacedObject o = place_on_table(d.model);
+      CHECK(table_clearance(o) >= s.table_margin - 1e-9);
+      const std::vector<V> contacts = test::contact_points(o.model, o.X_WM, 1e-6);
+      CHECK(test::support_depth(contacts, o.com_W()) >= s.min_support_margin - 1e-3);
+      CHECK_FALSE(rest_on_table(o.model).tipped);  // it rests where the file puts it
+      const Eigen::Vector2d p = d.model.placement.position_xy;
+      shifted +=
+          p.x() < s.com_xy_min.x() || p.x() > s.com_xy_max.x() || p.y() < s.com_xy_min.y() || p.y() > s.com_xy_max.y();
+      redrawn_rolling += d.unstable;
+      redrawn_large += d.too_large;
+      tipped += d.rest.tipped;
+    }
+  }
+  MESSAGE("of 1000: shifted out of the region " << shifted << ", draws redrawn for rolling " << redrawn_rolling
+                                                << ", for the table " << redrawn_large << ", tipped " << tipped);
+  CHECK(shifted > 0);          // long objects are shifted, not refused
+  CHECK(shifted < 50);         // most fit inside the region
+  CHECK(redrawn_rolling > 0);  // the rolling rule bites
+  CHECK(tipped > 100);         // objects still tip to rest
+}
+
+TEST_CASE("random_objects: the rules off give the thesis's draws, which do roll and overhang") {
+  // Without our two rules some objects rest on a point or a line, and some long ones overhang the
+  // table from the centre-of-mass region: what the rules are for.
+  RandomObjectSettings off;
+  off.eliminate_rolling = false;
+  off.fit_table = false;
+  int rolling = 0, overhang = 0;
+  for (int i = 0; i < 200; ++i) {
+    const RandomObjectDraw d = random_object(off, 1, i);
+    CHECK(d.unstable == 0);
+    CHECK(d.too_large == 0);
+    const Eigen::Vector2d p = d.model.placement.position_xy;
+    CHECK(p.x() >= off.com_xy_min.x());
+    CHECK(p.x() <= off.com_xy_max.x());
+    CHECK(p.y() >= off.com_xy_min.y());
+    CHECK(p.y() <= off.com_xy_max.y());
+    rolling += !rests_stably(d.rest);
+    overhang += table_clearance(place_on_table(d.model)) < 0;
+  }
+  CHECK(rolling > 20);
+  CHECK(overhang > 0);
+}
+
+TEST_CASE("rests_stably, footprint_range: points, lines and thin margins are unstable; ranges shrink by the box") {
+  ObjectModel ball;
+  ball.primitives = {Sphere{0.05}};
+  CHECK_FALSE(rests_stably(rest_on_table(ball)));
+  ObjectModel lying;  // a cylinder on its side: a line of contact
+  lying.primitives = {Cylinder{0.04, 0.1}};
+  lying.placement.rpy = V(std::numbers::pi / 2, 0, 0);
+  CHECK_FALSE(rests_stably(rest_on_table(lying)));
+  ObjectModel upright = lying;  // the same cylinder on its end
+  upright.placement.rpy = V::Zero();
+  CHECK(rests_stably(rest_on_table(upright)));
+  CHECK_FALSE(rests_stably(rest_on_table(upright), 0.041));  // its margin is the radius, 4 cm
+  ObjectModel box;
+  box.primitives = {Box{V(0.1, 0.05, 0.02)}};
+  CHECK(rests_stably(rest_on_table(box)));
+
+  const Table t;  // 1.2 x 0.8 m
+  const FootprintRange r = footprint_range({-0.1, -0.2}, {0.3, 0.05}, t, 0.02);
+  CHECK(r.min.x() == doctest::Approx(-0.6 + 0.02 + 0.1));
+  CHECK(r.max.x() == doctest::Approx(0.6 - 0.02 - 0.3));
+  CHECK(r.min.y() == doctest::Approx(0.02 + 0.2));
+  CHECK(r.max.y() == doctest::Approx(0.8 - 0.02 - 0.05));
+  CHECK_FALSE(r.empty());
+  CHECK(footprint_range({-0.6, -0.1}, {0.58, 0.1}, t, 0.02).empty());        // 1.18 m wide: too wide with 2 cm margins
+  CHECK_FALSE(footprint_range({-0.6, -0.1}, {0.55, 0.1}, t, 0.02).empty());  // 1.15 m: fits
+  CHECK(footprint_range({-0.1, -0.4}, {0.1, 0.39}, t, 0.02).empty());        // 0.79 m deep: too deep with 2 cm margins
 }

@@ -4,11 +4,14 @@
 
 #include <numbers>
 
+#include "geometry_oracles.hpp"
 #include "wbgrasp/geometry.hpp"
 #include "wbgrasp/geometry/random_objects.hpp"
 #include "wbgrasp/geometry/resting_pose.hpp"
 
 using namespace wbgrasp;
+using wbgrasp::test::contact_points;
+using wbgrasp::test::inside_support;
 using V = Vec3<double>;
 
 namespace {
@@ -23,52 +26,6 @@ ObjectModelTpl<T> model_of(std::vector<PrimitiveTpl<T>> prims, Vec3<T> rpy = Vec
 }
 
 double deg(double d) { return d * std::numbers::pi / 180; }
-
-/// World points where the exact object, posed by X_WM, is within tol of the table z = 0: box
-/// corners, dense rim points of cylinders and their exact lowest rim points, the lowest point of
-/// each sphere. Independent of the sample rest_on_table uses.
-std::vector<V> contact_points(const ObjectModel& m, const RigidTransform<double>& X_WM, double tol) {
-  std::vector<V> out;
-  const auto X_MP = primitive_poses(m);
-  for (std::size_t i = 0; i < m.primitives.size(); ++i) {
-    const RigidTransform<double> X_WP = X_WM * X_MP[i];
-    std::vector<V> pts;
-    if (const auto* s = std::get_if<Sphere>(&m.primitives[i])) {
-      pts.push_back(X_WP.p - V(0, 0, s->radius));
-    } else if (const auto* c = std::get_if<Cylinder>(&m.primitives[i])) {
-      for (double side : {-1.0, 1.0}) {
-        for (int k = 0; k < 1024; ++k) {
-          const double a = 2 * std::numbers::pi * k / 1024;
-          pts.push_back(X_WP * V(c->radius * std::cos(a), c->radius * std::sin(a), side * c->half_length));
-        }
-        const V down = -X_WP.R.row(2).transpose();
-        if (down.head<2>().norm() > 1e-9)
-          pts.push_back(
-              X_WP * (V(0, 0, side * c->half_length) + c->radius * V(down.x(), down.y(), 0) / down.head<2>().norm()));
-      }
-    } else {
-      const V h = std::get<Box>(m.primitives[i]).half_extents;
-      for (int k = 0; k < 8; ++k)
-        pts.push_back(X_WP * V(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
-    }
-    for (const V& p : pts)
-      if (p.z() <= tol) out.push_back(p);
-  }
-  return out;
-}
-
-/// Brute force: g is in the convex hull of the points' x, y (less `slack`) iff no horizontal
-/// direction has every point more than `slack` behind g.
-bool inside_support(const std::vector<V>& pts, const V& g, double slack) {
-  for (int k = 0; k < 360; ++k) {
-    const double a = 2 * std::numbers::pi * k / 360;
-    const Eigen::Vector2d u(std::cos(a), std::sin(a));
-    double best = -1e9;
-    for (const V& p : pts) best = std::max(best, (p.head<2>() - g.head<2>()).dot(u));
-    if (best < -slack) return false;
-  }
-  return true;
-}
 
 double lowest_z(const ObjectModel& m, const RigidTransform<double>& X_WM) { return bounding_box(m, X_WM).min().z(); }
 

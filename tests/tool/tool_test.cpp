@@ -43,6 +43,13 @@ TEST_CASE("wbgrasp: --help and --version exit 0 and every subcommand has --help"
     CHECK(r.out.find("Usage: wbgrasp object") != std::string::npos);
     CHECK(r.err.empty());
   }
+  // object random's help documents our two rules on top of the thesis's
+  r = run(t.path, {"object", "random", "--help"});
+  CHECK(r.out.find("Thesis 5.6.2") != std::string::npos);
+  CHECK(r.out.find("rolling: an object whose resting pose is not statically stable") != std::string::npos);
+  CHECK(r.out.find("is redrawn, not re-rested") != std::string::npos);
+  CHECK(r.out.find("table: its whole footprint at rest") != std::string::npos);
+  CHECK(r.out.find("at least 20 mm inside every edge") != std::string::npos);
   for (const std::string cmd : {"world", "demo", "select", "adapt", "learn"}) {
     CAPTURE(cmd);
     r = run(t.path, {cmd, "--help"});
@@ -116,7 +123,19 @@ TEST_CASE("object random: 100 files that object info --json reads back") {
     for (const char* key : {"origin_m", "x_axis", "y_axis", "z_axis"}) CHECK(o.at("object_frame").at(key).size() == 3);
     CHECK(o.at("resting_pose").at("position_m").size() == 3);
     CHECK(o.at("resting_pose").at("rpy_deg").size() == 3);
+    // the generator's table rule: the footprint keeps 2 cm from every edge of the 1.2 x 0.8 m table top
+    CHECK(o.at("bbox_min_m")[0].get<double>() >= -0.6 + 0.02 - 1e-9);
+    CHECK(o.at("bbox_max_m")[0].get<double>() <= 0.6 - 0.02 + 1e-9);
+    CHECK(o.at("bbox_min_m")[1].get<double>() >= 0.02 - 1e-9);
+    CHECK(o.at("bbox_max_m")[1].get<double>() <= 0.8 - 0.02 + 1e-9);
   }
+  // and world settle's placement check (table and robot at rest) accepts every one
+  args.push_back("--robot");
+  args.push_back((fs::path(WBGRASP_SOURCE_DIR) / "examples" / "data" / "robot" / "humanoid.json").string());
+  const Run placed = run(t.path, args);
+  CAPTURE(placed.err);
+  CHECK(placed.code == 0);
+  CHECK(placed.err.empty());
 }
 
 /// `wbgrasp object random --count 20 --seed <seed> --out <scratch>/<dir>`

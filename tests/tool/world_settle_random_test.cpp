@@ -1,7 +1,8 @@
-// The world's check on random objects: every object of `object random --count 100 --seed 1`
-// either settles, or is refused with a reason (cannot be placed: exit 2; keeps moving or rests on
-// the robot: exit 1 with the reason in the report), and none is launched: in its last second no
-// object moves faster than 1 mm/s. About 25 s with analytic contact.
+// The world's check on random objects: every object of `object random --count 100 --seed 1` is
+// placed (the generator keeps each footprint on the table top: none is refused, exit 2) and
+// settles where its file puts it (the generator redraws objects that would roll: none keeps
+// moving, exit 1), and none is launched: in its last second no object moves faster than 1 mm/s.
+// Should one fail, it is reported with its reason. About 25 s with analytic contact.
 #include <doctest/doctest.h>
 
 #include <map>
@@ -11,7 +12,7 @@
 
 using namespace wbgrasp::test;
 
-TEST_CASE("world settle: the 100 random objects of seed 1 each settle or are refused with a reason" *
+TEST_CASE("world settle: the 100 random objects of seed 1 are all placed and all settle" *
           doctest::test_suite("physics-long")) {
   TempDir t;
   const Run made = run(t.path, {"object", "random", "--count", "100", "--seed", "1", "--out", t.path.string()});
@@ -41,6 +42,9 @@ TEST_CASE("world settle: the 100 random objects of seed 1 each settle or are ref
       CHECK(j["moved_last_second_m"].get<double>() < 1e-3);
       CHECK(j["touches_other_than_table"] == false);
       CHECK(j["final_pose"]["position_m"][2].get<double>() > 0);  // still on the table top
+      // it rests where its file puts it: nothing rolls or tips (measured: 0.05 mm, 0.01 deg at most)
+      CHECK(j["displacement_m"].get<double>() < 2e-3);
+      CHECK(j["rotation_deg"].get<double>() < 1.0);
     } else {
       CHECK(j["settled"] == false);
       CHECK(!j["reason"].get<std::string>().empty());
@@ -48,7 +52,8 @@ TEST_CASE("world settle: the 100 random objects of seed 1 each settle or are ref
   }
   MESSAGE("settled " << codes[0] << ", kept moving " << codes[1] << ", cannot be placed " << codes[2]);
   CHECK(codes[0] + codes[1] + codes[2] == 100);
-  // the README's figures: 95 settle where the generator put them, 5 overhang the table and are refused
-  CHECK(codes[0] == 95);
-  CHECK(codes[2] == 5);
+  // the generator's table and rolling rules (random_objects.hpp): every object is placed and settles
+  CHECK(codes[0] == 100);
+  CHECK(codes[1] == 0);
+  CHECK(codes[2] == 0);
 }
