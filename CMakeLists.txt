@@ -27,6 +27,15 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(nanoflann 1.4 REQUIRED)  # selection/nearest_features.hpp: the k-d tree (header-only)
+# optimization/nlopt_minimizer.hpp: <nlopt.hpp> is a header over the C library. Debian installs two
+# configurations named NLopt (nlopt: the C library, target NLopt::nlopt; nlopt_cxx: a build with
+# the C++ algorithms, NLopt::nlopt_cxx); either serves, the installed config bridges the two.
+find_package(NLopt 2.4 REQUIRED)
+if(TARGET NLopt::nlopt)
+  set(WBGRASP_NLOPT_TARGET NLopt::nlopt)
+else()
+  set(WBGRASP_NLOPT_TARGET NLopt::nlopt_cxx)
+endif()
 
 # ---- wbgrasp::core: header-only ---------------------------------------------------------------
 add_library(wbgrasp_core INTERFACE)
@@ -36,11 +45,12 @@ target_compile_features(wbgrasp_core INTERFACE cxx_std_20)
 target_include_directories(wbgrasp_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The link interface is what the headers include, no more (a check in tests/ keeps it so):
-# Boost.Graph and NLopt join it with the stages that use them (trajectories, adjustment).
-target_link_libraries(wbgrasp_core INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann)
+# Boost.Graph joins it with the stage that uses it (trajectories).
+target_link_libraries(wbgrasp_core INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann
+                                             ${WBGRASP_NLOPT_TARGET})
 # the layering rule and the link interface, checked on every configure (cmake/check_layers.cmake)
 execute_process(COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
-                        "-DLINKED=Eigen3;nlohmann_json;nanoflann" -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+                        "-DLINKED=Eigen3;nlohmann_json;nanoflann;NLopt" -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
                 RESULT_VARIABLE _layers_rc ERROR_VARIABLE _layers_err)
 if(NOT _layers_rc EQUAL 0)
   message(FATAL_ERROR "${_layers_err}")

@@ -31,6 +31,7 @@ wbgrasp_test_module(geometry)
 wbgrasp_test_module(io)
 wbgrasp_test_module(robot)
 wbgrasp_test_module(selection)
+wbgrasp_test_module(optimization)
 wbgrasp_test_module(adaptation)
 if(TARGET wbgrasp::simbody)
   wbgrasp_test_module(simbody wbgrasp::simbody)
@@ -73,7 +74,7 @@ endforeach()
 
 # ---- layering (cmake/check_layers.cmake): the tree passes, and a deliberate upward include fails
 # with the line that names it. The same check runs at configure time (CMakeLists.txt).
-set(_core_links Eigen3 nlohmann_json nanoflann)
+set(_core_links Eigen3 nlohmann_json nanoflann NLopt)
 add_test(NAME "layering: every header includes only its own and lower modules, the core links what they include"
          COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include "-DLINKED=${_core_links}"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
