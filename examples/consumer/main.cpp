@@ -1,11 +1,13 @@
 // A downstream program: places a mug-like object with the header-only core, checks its mass
 // properties in Simbody through the adapter, works on a point type of its own, and uses the
-// selection (features, a k-d tree) and adaptation (functional groups) modules.
+// selection (features, a k-d tree), adaptation (functional groups) and optimization (NLopt)
+// modules.
 #include <cmath>
 #include <cstdio>
 
 #include "wbgrasp/adaptation.hpp"
 #include "wbgrasp/geometry.hpp"
+#include "wbgrasp/optimization.hpp"
 #include "wbgrasp/selection.hpp"
 #include "wbgrasp/simbody/object_body.hpp"
 
@@ -42,5 +44,11 @@ int main() {
   const bool groups_ok = wbgrasp::group_sets(2, wbgrasp::GroupSetRules::thesis()).size() == 4;
   std::printf("features: mass %.4f kg; nearest %s; group sets of two primitives: %zu\n", f[0][0],
               nearest_ok ? "ok" : "WRONG", wbgrasp::group_sets(2, wbgrasp::GroupSetRules::thesis()).size());
-  return std::abs(drop - 0.5 * 9.81 * 0.01) < 1e-6 && nearest_ok && groups_ok ? 0 : 1;
+  // NLopt through the core's link interface: a quadratic whose bounded minimiser is (0.5, 1)
+  const wbgrasp::BoxBounds box{Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1)};
+  const auto bowl = [](const Eigen::VectorXd& x) { return (x - Eigen::Vector2d(0.5, 2)).squaredNorm(); };
+  const wbgrasp::MinimizationResult m = wbgrasp::NloptMinimizer().minimize(bowl, box, Eigen::Vector2d(0, 0));
+  const bool nlopt_ok = (m.x - Eigen::Vector2d(0.5, 1)).norm() < 1e-5;
+  std::printf("%s: minimiser (%.5f, %.5f) in %d evaluations\n", m.method.c_str(), m.x[0], m.x[1], m.evaluations);
+  return std::abs(drop - 0.5 * 9.81 * 0.01) < 1e-6 && nearest_ok && groups_ok && nlopt_ok ? 0 : 1;
 }

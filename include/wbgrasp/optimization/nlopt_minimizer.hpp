@@ -14,8 +14,9 @@
 //   clamped); NLopt's points are clamped too (against roundoff); finite-difference probes are
 //   placed inside them (below).
 // - Fixed variables (lower == upper) are removed from the vector NLopt sees: they stay exactly at
-//   their bound, cost no gradient probes, and spare NLopt its own handling of empty ranges. With no
-//   free variable the start is evaluated once and returned (converged).
+//   their bound and cost no gradient probes (NLopt 2.7.1 itself keeps lb == ub variables fixed in
+//   all four methods, but would probe them). With no free variable the start is evaluated once and
+//   returned (converged).
 // - The result is the best point ever evaluated (FD probes included), tracked here: NLopt's own x
 //   is not always that when it stops with roundoff_limited or forced_stop.
 // - NLopt's exceptions (roundoff_limited, forced_stop, std::invalid_argument for a start it
@@ -26,7 +27,8 @@
 //   point is still kept).
 // - evaluations counts every call of the cost, FD probes included. The budget max_evaluations is
 //   checked before each of NLopt's requests: a gradient request that starts under budget runs to
-//   its end, so evaluations <= max_evaluations + one gradient's probes.
+//   its end, so evaluations <= max_evaluations + one gradient's probes. Our budget stops NLopt with
+//   a forced stop, which L-BFGS reports as a generic failure: the stop is read from our own count.
 //
 // An NLopt quirk worth knowing: Nelder-Mead's ftol test compares the simplex's vertex values, so a
 // simplex whose vertices tie (in 1-D on a cost symmetric about the minimiser: (x - 0.5)^2 from
