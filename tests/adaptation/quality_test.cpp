@@ -87,3 +87,70 @@ TEST_CASE("quality: annealing finds coefficients that put every optimal candidat
   const AnnealingResult again = learn_coefficients(all, start, opt);
   CHECK(again.coefficients.w == r.coefficients.w);
 }
+
+namespace {
+
+// learn_coefficients as it was written before it ran on optimization/'s anneal: its own loop.
+template <Scalar S>
+AnnealingResultTpl<S> reference_learn(std::span<const LabelledObjectTpl<S>> objects,
+                                      const QualityCoefficientsTpl<S>& start, const AnnealingOptionsTpl<S>& opt) {
+  detail::SplitMix rng{opt.seed};
+  AnnealingResultTpl<S> r;
+  QualityCoefficientsTpl<S> cur = start;
+  S f_cur = rank_objective(objects, cur, opt.objective);
+  r.initial_objective = f_cur;
+  r.coefficients = cur;
+  r.objective = f_cur;
+  const S scale = std::max(f_cur, S(1e-6));
+  for (int it = 0; it < opt.iterations; ++it) {
+    const double frac = opt.iterations > 1 ? double(it) / double(opt.iterations - 1) : 1.0;
+    const S T = scale * opt.initial_temperature * std::pow(opt.final_temperature / opt.initial_temperature, S(frac));
+    QualityCoefficientsTpl<S> next = cur;
+    const std::size_t i = rng.next() % penalty_count;
+    if (rng.uniform() < opt.zero_probability)
+      next.w[i] = S(0);
+    else if (next.w[i] <= S(0))
+      next.w[i] = opt.revive_value;
+    else
+      next.w[i] = std::min(opt.max_value, next.w[i] * std::exp(opt.step * S(rng.normal())));
+    const S f = rank_objective(objects, next, opt.objective);
+    if (f <= f_cur || rng.uniform() < std::exp(-(f - f_cur) / std::max(T, S(1e-300)))) {
+      cur = next;
+      f_cur = f;
+      ++r.accepted;
+      if (f < r.objective) r.objective = f, r.coefficients = cur;
+    }
+    ++r.iterations;
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("learn_coefficients: bitwise the annealing loop it was written as", S, float, double) {
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<LabelledObjectTpl<S>> objects(6);
+  for (auto& o : objects)
+    for (int c = 0; c < 20; ++c) {
+      PenaltiesTpl<S> p;
+      for (auto& v : p.values) v = S(u(g) * 0.5);
+      o.penalties.push_back(p);
+      o.labels.push_back(static_cast<CandidateLabel>(g() % 3));
+    }
+  QualityCoefficientsTpl<S> start;
+  start.w.fill(S(1));
+  const std::span<const LabelledObjectTpl<S>> all(objects);
+  for (const std::uint64_t seed : {1u, 2u, 99u}) {
+    AnnealingOptionsTpl<S> opt;
+    opt.iterations = 1500;
+    opt.seed = seed;
+    const AnnealingResultTpl<S> r = learn_coefficients(all, start, opt);
+    const AnnealingResultTpl<S> ref = reference_learn(all, start, opt);
+    CHECK(r.coefficients.w == ref.coefficients.w);
+    CHECK(r.objective == ref.objective);
+    CHECK(r.initial_objective == ref.initial_objective);
+    CHECK(r.accepted == ref.accepted);
+    CHECK(r.iterations == ref.iterations);
+  }
+}

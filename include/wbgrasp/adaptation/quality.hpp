@@ -11,7 +11,8 @@
 // every out-of-order pair (a lower label with a higher quality than a higher label) in proportion
 // to the quality difference, with a heavier constant when an unacceptable candidate outranks an
 // optimal one; plus a penalty when an object's best quality is below a floor (0.1), which keeps the
-// coefficients from all going to zero. Simulated annealing minimises it over w >= 0.
+// coefficients from all going to zero. Simulated annealing (optimization/simulated_annealing.hpp's
+// anneal) minimises it over w >= 0.
 // The objective is evaluated in O(n log n) per object (per-label sorted qualities with prefix
 // sums), not over all O(n^2) pairs. Two choices of ours: a margin (a pair closer than 0.02 in
 // quality counts as out of order), without which all-zero coefficients tie every candidate at
@@ -32,6 +33,7 @@
 
 #include "wbgrasp/concepts/geometry.hpp"
 #include "wbgrasp/detail/splitmix.hpp"
+#include "wbgrasp/optimization/simulated_annealing.hpp"
 
 namespace wbgrasp {
 
@@ -230,24 +232,19 @@ struct AnnealingResultTpl {
 };
 using AnnealingResult = AnnealingResultTpl<double>;
 
-/// Simulated annealing of the coefficients on the rank-order objective, from `start`.
-/// Deterministic for a seed. Complexity O(iterations x candidates x log candidates).
+/// Simulated annealing of the coefficients on the rank-order objective, from `start`: the generic
+/// `anneal` (optimization/simulated_annealing.hpp, its schedule with a temperature scale floor of
+/// 1e-6) with the multiplicative move of AnnealingOptions. Deterministic for a seed.
+/// Complexity O(iterations x candidates x log candidates).
 template <Scalar S>
 [[nodiscard]] AnnealingResultTpl<S> learn_coefficients(std::span<const LabelledObjectTpl<S>> objects,
                                                        const QualityCoefficientsTpl<S>& start,
                                                        const AnnealingOptionsTpl<S>& opt = {}) {
-  detail::SplitMix rng{opt.seed};
-  AnnealingResultTpl<S> r;
-  QualityCoefficientsTpl<S> cur = start;
-  S f_cur = rank_objective(objects, cur, opt.objective);
-  r.initial_objective = f_cur;
-  r.coefficients = cur;
-  r.objective = f_cur;
-  const S scale = std::max(f_cur, S(1e-6));
-  for (int it = 0; it < opt.iterations; ++it) {
-    const double frac = opt.iterations > 1 ? double(it) / double(opt.iterations - 1) : 1.0;
-    const S T = scale * opt.initial_temperature * std::pow(opt.final_temperature / opt.initial_temperature, S(frac));
-    QualityCoefficientsTpl<S> next = cur;
+  using Coefficients = QualityCoefficientsTpl<S>;
+  const auto cost = [&](const Coefficients& c) { return rank_objective(objects, c, opt.objective); };
+  // one coefficient at a time: set to zero, revived, or scaled by a log-normal factor
+  const auto move = [&](const Coefficients& cur, detail::SplitMix& rng) {
+    Coefficients next = cur;
     const std::size_t i = rng.next() % penalty_count;
     if (rng.uniform() < opt.zero_probability)
       next.w[i] = S(0);
@@ -255,15 +252,21 @@ template <Scalar S>
       next.w[i] = opt.revive_value;
     else
       next.w[i] = std::min(opt.max_value, next.w[i] * std::exp(opt.step * S(rng.normal())));
-    const S f = rank_objective(objects, next, opt.objective);
-    if (f <= f_cur || rng.uniform() < std::exp(-(f - f_cur) / std::max(T, S(1e-300)))) {
-      cur = next;
-      f_cur = f;
-      ++r.accepted;
-      if (f < r.objective) r.objective = f, r.coefficients = cur;
-    }
-    ++r.iterations;
-  }
+    return next;
+  };
+  AnnealScheduleTpl<S> schedule;
+  schedule.iterations = opt.iterations;
+  schedule.initial_temperature = opt.initial_temperature;
+  schedule.final_temperature = opt.final_temperature;
+  schedule.scale_floor = S(1e-6);
+  detail::SplitMix rng{opt.seed};
+  const AnnealOutcome<Coefficients, S> a = anneal(start, cost, move, schedule, rng);
+  AnnealingResultTpl<S> r;
+  r.coefficients = a.best;
+  r.objective = a.best_cost;
+  r.initial_objective = a.initial_cost;
+  r.accepted = a.accepted;
+  r.iterations = a.iterations;
   return r;
 }
 
