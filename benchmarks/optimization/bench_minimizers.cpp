@@ -34,7 +34,8 @@ void run(benchmark::State& state, const O& optimizer) {
   MinimizationResult r;
   for (auto _ : state) {
     r = optimizer.minimize(rosenbrock, b, x0);
-    benchmark::DoNotOptimize(r.cost);
+    // the pointer, not r.cost: GCC's "+r" constraint in DoNotOptimize corrupted the double here
+    benchmark::DoNotOptimize(r.x.data());
   }
   state.counters["evaluations"] = r.evaluations;
   state.counters["error"] = (r.x - Eigen::VectorXd::Ones(dimension)).lpNorm<Eigen::Infinity>();
