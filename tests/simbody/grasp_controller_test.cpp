@@ -39,7 +39,7 @@ TEST_CASE("GraspController: the palm-top template's keyframes, driven on its own
   ns.difference = FiniteDifference::forward;
   GraspController controller(robot, jar, NloptMinimizer(ns));
 
-  const DriveResult g = controller.drive(world, grasp, 3.0, GraspForce::low);
+  const DriveResult g = controller.drive(world, grasp, 3.0);
   MESSAGE("grasp: settled " << g.settled << " after " << g.time << " s, " << g.steps << " steps, " << g.evaluations
                             << " evaluations, controlling " << g.last.controlling.size() << ", saturation "
                             << g.max_saturation);
@@ -48,7 +48,7 @@ TEST_CASE("GraspController: the palm-top template's keyframes, driven on its own
   CHECK(g.last.controlling.front() == BodyPart::right_hand);
 
   const double z0 = lowest_z(jar, world.object_pose());
-  const DriveResult l = controller.drive(world, end, 4.0, GraspForce::low);
+  const DriveResult l = controller.drive(world, end, 4.0);
   const double z1 = lowest_z(jar, world.object_pose());
   MESSAGE("lift: settled " << l.settled << " after " << l.time << " s, " << l.steps << " steps, " << l.evaluations
                            << " evaluations; lowest point " << z0 << " -> " << z1 << " m (end keyframe "

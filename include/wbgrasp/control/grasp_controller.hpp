@@ -10,14 +10,24 @@
 //   4. phase 1 (7.4.1): minimises terms 1-4 of the keyframe cost (no collision term) over the 14
 //      arm angles, the object pose following the controlling parts (their current relative poses;
 //      with no controlling part the object stays where it is): the pose that best fits the target;
-//   5. phase 2 (7.4.2): fixes the object a small step from its current pose toward that pose (at
-//      most step_translation and step_rotation per period: the thesis's "slightly") and minimises
+//   5. phase 2 (7.4.2): fixes the object a small step toward that pose (at most step_translation
+//      and step_rotation per period: the thesis's "slightly") and minimises
 //      terms 1 and 4 over the arm angles with the contacts at their desired distances: a desired
 //      distance inside the object makes the servo press (3.3.1), which is where the force comes from;
 //   6. sets the arm servos' targets to the result; the hands follow the target's hand commands.
 // Both minimisations start from the current arm angles and ignore collisions (9.1).
+// Ours, beyond the thesis: the step of 5 is taken from a reference pose, not from the object's
+// current pose: each period the reference moves by the remaining error (phase 1's pose relative to
+// the object's), at most one step, and stays within max_lead of the object. A servo holding a load
+// lags its target by the load over its stiffness (3.3.1), so steps taken from the current pose
+// stall where the sag equals one step (the palm-top jar stopped 6 cm short of its lift; a reference
+// that stops at phase 1's pose still left it 1.7 cm short); integrating the error carries the
+// reference past the pose by the sag, and the lead bound keeps it from winding up when the object
+// cannot follow (slipping). While the object touches the table the reference restarts at the
+// object's pose every period (the table holds it: integrating would press it into the table).
 //
-// Settling (9.1): the 21 running averages of control/settle_detector.hpp, sampled every period;
+// Settling (9.1): the 21 running averages of control/settle_detector.hpp, and ours of the hand
+// joint angles (a hand still wrapping has not settled), sampled every period;
 // drive() moves to the next target when they settle, or gives up at a time-out (the thesis has
 // none: an object lying still on the floor settles too).
 //
@@ -32,11 +42,11 @@
 #include <span>
 #include <vector>
 
-#include "wbgrasp/control/keyframe_cost.hpp"
 #include "wbgrasp/concepts/optimizer.hpp"
 #include "wbgrasp/concepts/robot.hpp"
 #include "wbgrasp/concepts/world.hpp"
 #include "wbgrasp/control/controlling_parts.hpp"
+#include "wbgrasp/control/keyframe_cost.hpp"
 #include "wbgrasp/control/settle_detector.hpp"
 #include "wbgrasp/demonstration/record_demonstration.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
@@ -48,31 +58,33 @@ struct GraspControllerOptions {
   double period = 0.02;             ///< s of simulated time between control steps
   double step_translation = 0.005;  ///< m per period the object's target moves toward phase 1's pose
   double step_rotation = 0.05;      ///< rad per period, likewise
+  double max_lead = 0.03;           ///< m: how far phase 2's object pose may run ahead of the object
+  double max_lead_rotation = 0.3;   ///< rad, likewise
   KeyframeCostWeights weights{};    ///< terms 1-4 of both phases (the collision and table terms are not used)
   SettleTolerances settle{};        ///< when drive() calls the scene settled
 };
 
 /// What one control step did.
 struct ControlStep {
-  double time = 0;                      ///< s, the world's time when it sampled
-  std::vector<BodyPart> touching;       ///< robot parts and the table touching the object
-  std::vector<BodyPart> controlling;    ///< the controlling parts (7.4.1)
-  RigidTransform<double> X_WO;          ///< the object's pose when sampled
-  RigidTransform<double> X_WO_target;   ///< phase 1's object pose
-  RigidTransform<double> X_WO_step;     ///< phase 2's fixed object pose
-  Eigen::VectorXd q_servo;              ///< the servo targets set (whole configuration; hands as sampled)
+  double time = 0;                     ///< s, the world's time when it sampled
+  std::vector<BodyPart> touching;      ///< robot parts and the table touching the object
+  std::vector<BodyPart> controlling;   ///< the controlling parts (7.4.1)
+  RigidTransform<double> X_WO;         ///< the object's pose when sampled
+  RigidTransform<double> X_WO_target;  ///< phase 1's object pose
+  RigidTransform<double> X_WO_step;    ///< phase 2's fixed object pose
+  Eigen::VectorXd q_servo;             ///< the servo targets set (whole configuration; hands as sampled)
   double phase1_cost = 0, phase2_cost = 0;
   int evaluations = 0;  ///< cost evaluations of both phases
 };
 
 /// How a drive to a target ended.
 struct DriveResult {
-  bool settled = false;        ///< the 21 averages settled before the time-out
-  double time = 0;             ///< s of simulated time it ran
-  int steps = 0;               ///< control steps
-  long evaluations = 0;        ///< cost evaluations
-  double max_saturation = 0;   ///< the largest arm servo saturation sampled (0..1)
-  ControlStep last;            ///< the last control step
+  bool settled = false;       ///< the 21 averages settled before the time-out
+  double time = 0;            ///< s of simulated time it ran
+  int steps = 0;              ///< control steps
+  long evaluations = 0;       ///< cost evaluations
+  double max_saturation = 0;  ///< the largest arm servo saturation sampled (0..1)
+  ControlStep last;           ///< the last control step
 };
 
 namespace detail {
@@ -178,6 +190,9 @@ class GraspController {
         X_OM_(object.X_WO().inverse() * object.X_WM) {}
 
   [[nodiscard]] const GraspControllerOptions& options() const { return options_; }
+  /// Forgets phase 2's reference pose (the next step starts it at the object's pose): after a
+  /// reset or restore of the world. drive() does it itself.
+  void restart() { reference_.reset(); }
 
   /// The target's hand commands: each hand's preshape and grasp, at `force` when given, else the
   /// target's own level.
@@ -192,14 +207,14 @@ class GraspController {
   /// The world now, as a keyframe would record it (4.3): configuration, object pose, contacts
   /// (obstacles left out), each hand's knuckle contact, the touching parts.
   template <World W>
-  [[nodiscard]] DemoSample sample(const W& world) {
-    return sample_world(*robot_, data_, world, object_->model, X_OM_, std::array<HandCommand, 2>{});
+  [[nodiscard]] detail::DemoSample sample(const W& world) {
+    return detail::sample_world(*robot_, data_, world, object_->model, X_OM_, std::array<HandCommand, 2>{});
   }
 
   /// One control step toward `target` (steps 1-6 of the file comment); does not advance time.
   template <World W>
   ControlStep step(W& world, const Keyframe& target) {
-    const DemoSample now = sample(world);
+    const detail::DemoSample now = sample(world);
     ControlStep out;
     out.time = now.time;
     out.X_WO = now.X_WO;
@@ -239,8 +254,17 @@ class GraspController {
     out.phase1_cost = r1.cost;
 
     // phase 2: the arms that press the contacts at their desired depths, the object a step on
-    out.X_WO_step =
-        detail::step_toward(now.X_WO, out.X_WO_target, options_.step_translation, options_.step_rotation);
+    // on the table the table holds the object: no integral action (it would press the object
+    // into the table to correct a pose the table decides), steps from the object's pose
+    if (!reference_ || now.touching.test(index_of(BodyPart::table))) reference_ = now.X_WO;
+    // integral action: the reference moves by the remaining error (target relative to the object),
+    // a bounded step per period, so it stops only when the object is where phase 1 wants it
+    const RigidTransform<double> error = out.X_WO_target * now.X_WO.inverse();
+    RigidTransform<double> X_ref =
+        detail::step_toward(*reference_, error * *reference_, options_.step_translation, options_.step_rotation);
+    X_ref = detail::step_toward(now.X_WO, X_ref, options_.max_lead, options_.max_lead_rotation);
+    reference_ = X_ref;
+    out.X_WO_step = X_ref;
     KeyframeCostOptions o;
     o.weights = options_.weights;
     o.weights.object_position = o.weights.object_orientation = 0;
@@ -263,6 +287,7 @@ class GraspController {
   template <World W>
   DriveResult drive(W& world, const Keyframe& target, double timeout, std::optional<GraspForce> force = std::nullopt) {
     command_hands(world, target, force);
+    restart();
     SettleDetector settle(options_.settle);
     DriveResult out;
     const double t0 = world.time();
@@ -274,7 +299,10 @@ class GraspController {
       const Eigen::VectorXd sat = world.servo_saturation();
       for (Eigen::Index i : arm_indices_()) out.max_saturation = std::max(out.max_saturation, sat[i]);
       const Eigen::VectorXd q = world.q();
-      if (settle.update(arm_vector(q), world.object_pose())) {
+      const Eigen::VectorXd arms = arm_vector(q), hands = hand_vector(q);
+      Eigen::VectorXd watched(arms.size() + hands.size());  // arms, then hands (settle_detector.hpp)
+      watched << arms, hands;
+      if (settle.update(watched, world.object_pose())) {
         out.settled = true;
         break;
       }
@@ -304,6 +332,12 @@ class GraspController {
     for (std::size_t k = 0; k < a.size(); ++k) x[static_cast<Eigen::Index>(k)] = q[a[k]];
     return x;
   }
+  [[nodiscard]] Eigen::VectorXd hand_vector(const Eigen::VectorXd& q) const {
+    const std::vector<Eigen::Index> h = hand_indices_();
+    Eigen::VectorXd x(static_cast<Eigen::Index>(h.size()));
+    for (std::size_t k = 0; k < h.size(); ++k) x[static_cast<Eigen::Index>(k)] = q[h[k]];
+    return x;
+  }
   [[nodiscard]] BoxBounds arm_bounds() const {
     BoxBounds b{Eigen::VectorXd(2 * static_cast<Eigen::Index>(arm_joint_count)),
                 Eigen::VectorXd(2 * static_cast<Eigen::Index>(arm_joint_count))};
@@ -321,6 +355,7 @@ class GraspController {
   GraspControllerOptions options_;
   robot_data_t<R> data_;
   RigidTransform<double> X_OM_;
+  std::optional<RigidTransform<double>> reference_;  ///< phase 2's object pose of the last step
 };
 
 }  // namespace wbgrasp

@@ -3,6 +3,9 @@
 // as a quaternion (4, each sample's sign chosen nearest the previous one, since q and -q are the
 // same rotation); settled when every average is within its tolerance of the current value.
 //
+// Ours, beyond 9.1: the caller may add more values to average (the grasp controller adds the hand
+// joint angles, so that a hand still wrapping is not settled: the thesis's averages see the arms
+// and the object only, and a hand closing around an object held still reads as settled).
 // The thesis gives no tolerances and no time-out; ours are fields of SettleTolerances, the time-out
 // is the caller's (the grasp controller's). An exponential average lags a ramp of slope s per
 // sample by 9 s (0.9 s / 0.1), so a joint turning faster than tolerance / 9 per step never reads
@@ -21,7 +24,7 @@ namespace wbgrasp {
 
 /// How close each running average must be to its current value, and after how many samples.
 struct SettleTolerances {
-  double angle = 1e-3;       ///< rad, each arm angle
+  double angle = 2e-3;       ///< rad, each joint angle
   double position = 5e-4;    ///< m, each coordinate of the object's position
   double quaternion = 1e-3;  ///< each quaternion component (about 2e-3 rad of rotation)
   int min_samples = 10;      ///< updates before the detector may say settled
@@ -36,8 +39,9 @@ class SettleDetector {
   /// Starts again: the next sample initialises the averages.
   void reset() { samples_ = 0; }
 
-  /// Adds a sample (the 14 arm angles, right arm first as the caller chooses, and the object pose)
-  /// and returns whether the scene is settled now.
+  /// Adds a sample (the 14 arm angles, right arm first as the caller chooses, any other joint
+  /// angles to watch, and the object pose) and returns whether the scene is settled now. Every
+  /// sample must have the same number of angles (a new count starts again).
   bool update(const Eigen::Ref<const Eigen::VectorXd>& arm_angles, const RigidTransform<double>& X_WO) {
     Eigen::Quaterniond q(X_WO.R);
     if (samples_ > 0 && q.coeffs().dot(last_q_.coeffs()) < 0) q.coeffs() = -q.coeffs();
