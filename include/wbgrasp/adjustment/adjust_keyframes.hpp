@@ -1,0 +1,543 @@
+// wbgrasp: keyframe adjustment (thesis ch. 7): every keyframe of a mapped grasp sequence turned
+// into arm angles and an object pose that make its contacts without interpenetration and hold the
+// object under gravity, or the grasp declared infeasible with a reason.
+//
+// Per keyframe (adjust_keyframe):
+//   1. minimisation (7.1, minimize_keyframe): a quick pass of the keyframe cost without the
+//      collision term, by Nelder-Mead, from the mapped keyframe's arm angles and object pose (the
+//      hands at their preshape's open angles) gives the initial guess; then the full cost, measured
+//      from that guess, by three methods from it (NLopt's SLSQP on finite differences, NLopt's
+//      Nelder-Mead, our simulated annealer); the lowest value wins. The first keyframe with a robot
+//      part touching keeps the object at its real resting pose (it has not moved yet).
+//   2. making contact (7.2): the world reset there without gravity, the hands commanded, the grasp
+//      controller (7.4) driving to the keyframe until the scene settles; then the loop of 7.2.2: the
+//      desired contacts that are not made (a part of the keyframe's contacts, the table included,
+//      not touching the object) have their desired distance deepened by contact_deepen, the
+//      controlling parts' contacts are re-recorded from the settled grip, the cost is minimised again
+//      from the present state and the controller drives there (the hands keep their grip); at most
+//      contact_iterations times, then `contacts_not_made`.
+//   3. holding (7.3): a snapshot of the settled scene, the pose and the touching parts recorded,
+//      gravity on, the controller holding the keyframe for hold_seconds; success when the object
+//      moved at most hold_max_displacement and turned at most hold_max_rotation and every robot part
+//      that touched still touches, and, for a keyframe that avoids the table (the end and
+//      table-depart keyframes, 7.5), the object's lowest point is at least table_height_after_hold
+//      above the table top and the table does not touch it. Otherwise the contacts of the parts that
+//      let go (all controlling parts when the object moved) are deepened by hold_deepen, a grasping
+//      hand's force raised to high, the snapshot restored, and the hold run again; at most
+//      hold_iterations times.
+// Failures (AdjustFailure), each an operational definition:
+//   unreachable              after minimisation a desired contact's part point is farther than
+//                            unreachable_distance from where the contact wants it (7.6.3: the contacts
+//                            need angles beyond the joint limits);
+//   unresolved_penetration   after minimisation a collision counted by the cost is deeper than
+//                            unresolved_depth beyond its allowance;
+//   controller_did_not_settle the first drive did not settle within settle_timeout;
+//   contacts_not_made        7.2.2 ran out of iterations;
+//   slipped                  7.3 ran out of iterations;
+//   on_table                 7.3 ran out with the object back on the table (or lower than the
+//                            height) in a keyframe that avoids the table;
+//   too_heavy                7.3 ran out, an arm servo saturated at its effort during the last hold
+//                            (servo_saturation >= too_heavy_saturation) and the static gravity torques
+//                            at the keyframe (the arms' own weight and the object's, shared by the
+//                            controlling arms) exceed an arm joint's effort.
+//
+// The sequence (adjust_sequence): the start kept; each keyframe in turn, the controlling parts'
+// contacts of the previous successful keyframe replacing its own for those parts (7.3.1), and,
+// ours, its simulation starting from the previous keyframe's held grasp rather than a reset with
+// open hands (a hand wrapping a floating object without gravity pushes it away and never settles;
+// the thesis notes that with continuity "the grasp of the previous keyframe usually survives", and
+// moving the arms while testing a keyframe is its own remedy for grasps that only hold statically,
+// 9.2.3); after
+// the keyframe where the object leaves the table, when the next keyframe is not the last, a copy
+// of it as a table-depart keyframe that must hold the object off the table (7.5). The first
+// failure ends the sequence: the grasp is infeasible with that keyframe's reason.
+//
+// Every threshold is a field of AdjustOptions (the thesis gives none); the defaults were chosen on
+// the templates and the training objects.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "wbgrasp/concepts/robot.hpp"
+#include "wbgrasp/concepts/world.hpp"
+#include "wbgrasp/control/controlling_parts.hpp"
+#include "wbgrasp/control/grasp_controller.hpp"
+#include "wbgrasp/control/keyframe_cost.hpp"
+#include "wbgrasp/demonstration/keyframe.hpp"
+#include "wbgrasp/geometry/placed_object.hpp"
+#include "wbgrasp/optimization/nlopt_minimizer.hpp"
+#include "wbgrasp/optimization/simulated_annealing.hpp"
+#include "wbgrasp/robot/forward_kinematics.hpp"
+#include "wbgrasp/robot/robot_model.hpp"
+
+namespace wbgrasp {
+
+/// Why a keyframe (and so its grasp) is infeasible; see the file comment for each definition.
+enum class AdjustFailure : std::uint8_t {
+  none,
+  unreachable,
+  unresolved_penetration,
+  controller_did_not_settle,
+  contacts_not_made,
+  slipped,
+  on_table,
+  too_heavy,
+};
+
+[[nodiscard]] constexpr std::string_view name_of(AdjustFailure f) {
+  switch (f) {
+    case AdjustFailure::none:
+      return "none";
+    case AdjustFailure::unreachable:
+      return "unreachable";
+    case AdjustFailure::unresolved_penetration:
+      return "unresolved_penetration";
+    case AdjustFailure::controller_did_not_settle:
+      return "controller_did_not_settle";
+    case AdjustFailure::contacts_not_made:
+      return "contacts_not_made";
+    case AdjustFailure::slipped:
+      return "slipped";
+    case AdjustFailure::on_table:
+      return "on_table";
+    case AdjustFailure::too_heavy:
+      return "too_heavy";
+  }
+  return "none";
+}
+
+/// Settings of the minimisation of 7.1.
+struct KeyframeMinimizationOptions {
+  KeyframeCostOptions cost{};
+  NloptSettings quick{NloptAlgorithm::nelder_mead, 1500, 1e-6, 1e-8};
+  NloptSettings gradient{NloptAlgorithm::slsqp, 1500, 1e-6, 1e-8, 0, 0.1, FiniteDifference::forward};
+  NloptSettings simplex{NloptAlgorithm::nelder_mead, 2500, 1e-6, 1e-8};
+  SimulatedAnnealerSettings annealer{2500, 0.05, 1e-4, 0.02, 1};
+};
+
+/// One method's outcome.
+struct MethodOutcome {
+  std::string method;
+  double cost = 0;
+  int evaluations = 0;
+};
+
+/// What minimize_keyframe found.
+struct KeyframeMinimization {
+  Eigen::VectorXd q;            ///< whole configuration (hands as given)
+  RigidTransform<double> X_WO;  ///< object pose
+  KeyframeCostTerms terms;      ///< of the full cost at the winner
+  double quick_cost = 0;        ///< the quick pass's final cost (without collisions)
+  std::vector<MethodOutcome> methods;
+  std::string winner;
+  int evaluations = 0;  ///< all methods, the quick pass included
+};
+
+/// 7.1: the quick pass without collisions from (q, X_WO), then the full cost from its result by
+/// the three methods; the lowest wins. `q` carries the hand angles the collision terms see.
+template <GraspingRobot R>
+KeyframeMinimization minimize_keyframe(const R& robot, const PlacedObject& object, const Eigen::VectorXd& q,
+                                       const RigidTransform<double>& X_WO, const KeyframeTargets& targets,
+                                       bool fix_object, const KeyframeMinimizationOptions& opt = {}) {
+  KeyframeMinimization out;
+  KeyframeCostOptions quick_cost = opt.cost;
+  quick_cost.collisions = false;
+  KeyframeCost<R> quick(robot, object, q, X_WO, targets, fix_object, quick_cost);
+  const MinimizationResult r0 = NloptMinimizer(opt.quick).minimize(quick, quick.bounds(), quick.start());
+  out.quick_cost = r0.cost;
+  out.evaluations += r0.evaluations;
+  const auto [q1, X1] = quick.configuration(r0.x);
+  KeyframeCost<R> full(robot, object, q1, X1, targets, fix_object, opt.cost);
+  const BoxBounds b = full.bounds();
+  const Eigen::VectorXd x1 = full.start();
+  Eigen::VectorXd best = x1;
+  double best_cost = full(x1);
+  out.winner = "initial_guess";
+  auto run = [&](const auto& optimizer) {
+    const MinimizationResult r = optimizer.minimize(full, b, x1);
+    out.methods.push_back({std::string(optimizer.name()), r.cost, r.evaluations});
+    out.evaluations += r.evaluations;
+    if (r.cost < best_cost) best_cost = r.cost, best = r.x, out.winner = std::string(optimizer.name());
+  };
+  run(NloptMinimizer(opt.gradient));
+  run(NloptMinimizer(opt.simplex));
+  run(SimulatedAnnealer(opt.annealer));
+  std::tie(out.q, out.X_WO) = full.configuration(best);
+  out.terms = full.terms(best);
+  return out;
+}
+
+/// The static torques (N m) gravity puts on every arm joint of q: the links outboard of it (their
+/// masses at their centres of mass) and `loads` (world points with a mass each, carried by the
+/// links given). For the too_heavy check.
+struct GravityLoad {
+  int link = -1;                            ///< the link that carries it
+  Vec3<double> p_W = Vec3<double>::Zero();  ///< where, world
+  double mass = 0;                          ///< kg
+};
+[[nodiscard]] inline Eigen::VectorXd gravity_torques(const RobotModel& robot, const Eigen::VectorXd& q,
+                                                     std::span<const GravityLoad> loads, double g = 9.81) {
+  RobotData data(robot);
+  forward_kinematics(robot, data, q);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(q.size());
+  const Vec3<double> down(0, 0, -g);
+  for (Eigen::Index k = 0; k < q.size(); ++k) {
+    const int j = robot.joint_of_q(k);
+    const Vec3<double> axis = joint_axis_in_world(robot, data, j), o = link_pose(data, j).p;
+    for (int l = 0; l < robot.link_count(); ++l) {
+      if (!robot.supports(j, l)) continue;
+      const Vec3<double> c = link_pose(data, l) * robot.link(l).inertial.p_LCm;
+      tau[k] += axis.dot((c - o).cross(robot.link(l).inertial.mass * down));
+    }
+    for (const GravityLoad& L : loads)
+      if (L.link >= 0 && robot.supports(j, L.link)) tau[k] += axis.dot((L.p_W - o).cross(L.mass * down));
+  }
+  return tau;
+}
+
+/// Settings of keyframe adjustment (ours; the thesis gives none).
+struct AdjustOptions {
+  KeyframeMinimizationOptions minimization{};
+  GraspControllerOptions controller{};
+  NloptSettings controller_optimizer{NloptAlgorithm::lbfgs, 300, 1e-6, 1e-10, 0, 0.1, FiniteDifference::forward};
+  double settle_timeout = 3.0;                             ///< s of simulated time a drive may take to settle
+  int contact_iterations = 4;                              ///< 7.2.2's loop
+  double contact_deepen = 0.002;                           ///< m per iteration
+  int hold_iterations = 3;                                 ///< 7.3's loop
+  double hold_deepen = 0.002;                              ///< m per iteration
+  double hold_seconds = 2.0;                               ///< s with gravity on
+  double hold_max_displacement = 0.02;                     ///< m
+  double hold_max_rotation = 10 * std::numbers::pi / 180;  ///< rad
+  double table_height_after_hold = 0.01;  ///< m: the lowest point above the table after a table-avoiding hold
+  double too_heavy_saturation = 0.98;     ///< servo saturation that reads as "at its effort"
+  double unreachable_distance = 0.03;     ///< m
+  double unresolved_depth = 0.005;        ///< m beyond a collision's allowance
+  GraspForce force = GraspForce::low;     ///< the hands' level at the start of the hold (raised on slip)
+};
+
+/// What adjusting one keyframe did.
+struct KeyframeAdjustment {
+  Keyframe keyframe;  ///< the adjusted keyframe (q, X_WO the controller's target; contacts with desired distances)
+  AdjustFailure failure = AdjustFailure::none;
+  std::string detail;  ///< a sentence on the failure (which part, how far), empty on success
+  KeyframeMinimization minimization;
+  std::vector<BodyPart> desired;  ///< parts the keyframe's contacts ask for (the table included)
+  std::vector<BodyPart> made;     ///< of those, the ones touching after 7.2
+  int contact_iterations = 0, hold_iterations = 0;
+  double hold_displacement = 0, hold_rotation = 0;  ///< m, rad, of the last hold
+  double hold_height = 0;                           ///< m, the object's lowest point after the last hold
+  double max_saturation = 0;                        ///< largest arm servo saturation in the last hold
+  double simulated_seconds = 0, wall_seconds = 0;
+  [[nodiscard]] bool feasible() const { return failure == AdjustFailure::none; }
+};
+
+namespace detail {
+
+inline std::vector<BodyPart> target_parts(const KeyframeTargets& t) {
+  std::vector<BodyPart> out;
+  for (BodyPart p : all_body_parts)
+    if (std::ranges::any_of(t.contacts, [&](const KeyframeContact& c) { return c.part == p; })) out.push_back(p);
+  return out;
+}
+
+inline bool contains(std::span<const BodyPart> parts, BodyPart p) { return std::ranges::find(parts, p) != parts.end(); }
+
+/// The keyframe's contacts of `part` replaced by `now` (for a hand: its knuckle contact), each
+/// keeping the deepest desired distance the keyframe had for the part.
+inline void replace_part_contacts(Keyframe& k, BodyPart part, std::span<const KeyframeContact> now) {
+  std::optional<double> desired;
+  auto note = [&](const KeyframeContact& c) { desired = desired ? std::min(*desired, c.desired()) : c.desired(); };
+  if (side_of(part) && part == hand_part(*side_of(part))) {
+    HandState& h = k.hands[index_of(*side_of(part))];
+    if (h.contact) note(*h.contact);
+    for (const KeyframeContact& c : now)
+      if (c.part == part) {
+        h.contact = c;
+        h.contact->desired_distance = desired.value_or(c.distance);
+      }
+    return;
+  }
+  for (const KeyframeContact& c : k.contacts)
+    if (c.part == part) note(c);
+  std::erase_if(k.contacts, [&](const KeyframeContact& c) { return c.part == part; });
+  for (KeyframeContact c : now)
+    if (c.part == part) {
+      c.desired_distance = desired.value_or(c.distance);
+      k.contacts.push_back(c);
+    }
+}
+
+/// Deepens every contact of `part` in k by `by` (m).
+inline void deepen(Keyframe& k, BodyPart part, double by) {
+  auto d = [&](KeyframeContact& c) { c.desired_distance = c.desired() - by; };
+  for (KeyframeContact& c : k.contacts)
+    if (c.part == part) d(c);
+  for (HandState& h : k.hands)
+    if (h.contact && h.contact->part == part) d(*h.contact);
+}
+
+/// The current contacts of a sample as keyframe contacts, the knuckles' among them.
+inline std::vector<KeyframeContact> sampled_contacts(const DemoSample& s) {
+  std::vector<KeyframeContact> out = s.contacts;
+  for (const KeyframeContact& k : s.knuckle) out.push_back(k);
+  return out;
+}
+
+}  // namespace detail
+
+/// Adjusts one keyframe (file comment) in `world`, which it resets.
+/// @param fix_object keep the object at X_fixed (the first keyframe with contact: its resting pose)
+/// @param start      when given, the world starts from this state (the previous keyframe's held
+///                   grasp) instead of a reset at the minimised configuration
+/// @param held       when given, receives the world's state after a successful hold
+template <World W>
+KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const PlacedObject& object,
+                                   const Keyframe& mapped, bool fix_object, const RigidTransform<double>& X_fixed,
+                                   const AdjustOptions& opt = {}, const typename W::Snapshot* start = nullptr,
+                                   typename W::Snapshot* held_state = nullptr) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  KeyframeAdjustment out;
+  Keyframe k = mapped;
+  k.avoid_table =
+      mapped.avoid_table.value_or(mapped.kind == KeyframeKind::end || mapped.kind == KeyframeKind::table_depart);
+  const Eigen::VectorXd q_open = with_open_hands(robot, mapped.q, mapped.hands);
+  KeyframeTargets targets = keyframe_targets(k);
+  out.desired = detail::target_parts(targets);
+  auto finish = [&](AdjustFailure f, std::string why) {
+    out.failure = f;
+    out.detail = std::move(why);
+    out.keyframe = k;
+    out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return out;
+  };
+
+  // 7.1
+  out.minimization = minimize_keyframe(robot, object, q_open, fix_object ? X_fixed : mapped.X_WO, targets, fix_object,
+                                       opt.minimization);
+  k.q = out.minimization.q;
+  k.X_WO = out.minimization.X_WO;
+  {
+    RobotData data(robot);
+    forward_kinematics(robot, data, k.q);
+    for (const KeyframeContact& c : targets.contacts) {
+      const Vec3<double> p_P = body_part_pose(robot, data, c.part) * c.p_P;
+      const Vec3<double> want = k.X_WO * Vec3<double>(c.p_O + c.desired() * c.n_O);
+      if ((p_P - want).norm() > opt.unreachable_distance)
+        return finish(AdjustFailure::unreachable, std::string(name_of(c.part)) + "'s contact is " +
+                                                      std::to_string((p_P - want).norm()) + " m from its target");
+    }
+  }
+  if (out.minimization.terms.deepest > opt.minimization.cost.penetration_limit + opt.unresolved_depth) {
+    const KeyframeCostTerms& t = out.minimization.terms;
+    const bool allowed = t.deepest_part != BodyPart::table && !t.deepest_against &&
+                         std::ranges::any_of(targets.contacts, [&](const KeyframeContact& c) {
+                           return c.part == t.deepest_part && -c.desired() + opt.unresolved_depth >= t.deepest;
+                         });
+    if (!allowed)
+      return finish(AdjustFailure::unresolved_penetration,
+                    std::string(name_of(t.deepest_part)) + " " + std::to_string(t.deepest) + " m into " +
+                        std::string(t.deepest_against ? name_of(*t.deepest_against) : "the object"));
+  }
+
+  // 7.2
+  GraspController controller(robot, object, NloptMinimizer(opt.controller_optimizer), opt.controller);
+  if (start)
+    world.restore(*start);
+  else
+    world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO);
+  world.set_gravity(false);
+  const double t0 = world.time();
+  const DriveResult first = controller.drive(world, k, opt.settle_timeout, opt.force);
+  if (!first.settled) {
+    out.simulated_seconds = world.time() - t0;
+    return finish(AdjustFailure::controller_did_not_settle,
+                  "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s");
+  }
+  for (;; ++out.contact_iterations) {
+    const detail::DemoSample s = controller.sample(world);
+    const std::vector<BodyPart> touching = detail::parts_of(s.touching);
+    out.made.clear();
+    std::vector<BodyPart> missing;
+    for (BodyPart p : out.desired) (detail::contains(touching, p) ? out.made : missing).push_back(p);
+    if (missing.empty()) break;
+    if (out.contact_iterations >= opt.contact_iterations) {
+      out.simulated_seconds = world.time() - t0;
+      std::string names;
+      for (BodyPart p : missing) names += (names.empty() ? "" : ", ") + std::string(name_of(p));
+      return finish(AdjustFailure::contacts_not_made,
+                    "not touching after " + std::to_string(opt.contact_iterations) + " deepenings: " + names);
+    }
+    for (BodyPart p : missing) detail::deepen(k, p, opt.contact_deepen);
+    const std::vector<KeyframeContact> now = detail::sampled_contacts(s);
+    for (BodyPart p : controlling_parts(touching)) detail::replace_part_contacts(k, p, now);
+    targets = keyframe_targets(k);
+    const KeyframeMinimization m =
+        minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), fix_object ? X_fixed : s.X_WO, targets,
+                          fix_object, opt.minimization);
+    k.q = m.q;
+    k.X_WO = m.X_WO;
+    controller.drive(world, k, opt.settle_timeout, opt.force);
+  }
+
+  // 7.3
+  const auto snapshot = world.snapshot();
+  const detail::DemoSample before = controller.sample(world);
+  std::vector<BodyPart> held;
+  for (BodyPart p : detail::parts_of(before.touching))
+    if (role_of(p) != BodyPartRole::environment) held.push_back(p);
+  const std::vector<BodyPart> controlling = controlling_parts(held);
+  k.controlling = controlling;
+  std::optional<GraspForce> force = opt.force;
+  bool saturated = false;
+  std::vector<BodyPart> lost;
+  bool moved = false, low = false;
+  for (;; ++out.hold_iterations) {
+    if (out.hold_iterations > 0) {
+      world.restore(snapshot);
+      controller.restart();
+    }
+    world.set_gravity(true);
+    controller.command_hands(world, k, force);
+    out.max_saturation = 0;
+    const double th = world.time();
+    while (world.time() - th < opt.hold_seconds - 1e-9) {
+      controller.step(world, k);
+      world.step_to(world.time() + opt.controller.period);
+      const Eigen::VectorXd sat = world.servo_saturation();
+      for (Side sd : both_sides)
+        for (Eigen::Index i : robot.arm_q_indices(sd)) out.max_saturation = std::max(out.max_saturation, sat[i]);
+    }
+    const detail::DemoSample after = controller.sample(world);
+    const std::vector<BodyPart> touching = detail::parts_of(after.touching);
+    out.hold_displacement = (after.X_WO.p - before.X_WO.p).norm();
+    out.hold_rotation = Eigen::AngleAxisd(Mat3<double>(before.X_WO.R.transpose() * after.X_WO.R)).angle();
+    const RigidTransform<double> X_WM = after.X_WO * (object.X_WO().inverse() * object.X_WM);
+    out.hold_height = detail::lowest_point_z<double>(posed_primitives(object.model, X_WM));
+    lost.clear();
+    for (BodyPart p : held)
+      if (!detail::contains(touching, p)) lost.push_back(p);
+    moved = out.hold_displacement > opt.hold_max_displacement || out.hold_rotation > opt.hold_max_rotation;
+    low = *k.avoid_table &&
+          (out.hold_height < opt.table_height_after_hold || detail::contains(touching, BodyPart::table));
+    saturated = out.max_saturation >= opt.too_heavy_saturation;
+    if (!moved && !low && lost.empty()) {
+      // success: the controlling parts' contacts as held (7.3.1 passes them on)
+      const std::vector<KeyframeContact> now = detail::sampled_contacts(after);
+      for (BodyPart p : controlling) detail::replace_part_contacts(k, p, now);
+      for (Side sd : both_sides)
+        if (k.hands[index_of(sd)].grasping && force) k.hands[index_of(sd)].force = *force;
+      out.simulated_seconds = world.time() - t0;
+      out.keyframe = k;
+      out.keyframe.touching = touching;
+      out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (held_state) *held_state = world.snapshot();
+      return out;
+    }
+    if (out.hold_iterations + 1 >= opt.hold_iterations) break;
+    const std::vector<BodyPart> slipped = lost.empty() ? controlling : lost;
+    for (BodyPart p : slipped) detail::deepen(k, p, opt.hold_deepen);
+    force = GraspForce::high;
+  }
+  out.simulated_seconds = world.time() - t0;
+  if (saturated) {
+    std::vector<GravityLoad> loads;
+    const double share = object.mass_M.mass / static_cast<double>(std::max<std::size_t>(1, controlling.size()));
+    const Vec3<double> com = k.X_WO * (object.X_WO().inverse() * object.com_W());  // at the keyframe's pose
+    for (BodyPart p : controlling)
+      if (auto l = robot.part_link(p)) loads.push_back({*l, com, share});
+    const Eigen::VectorXd tau = gravity_torques(robot, k.q, loads);
+    for (Side sd : both_sides)
+      for (Eigen::Index i : robot.arm_q_indices(sd))
+        if (std::abs(tau[i]) > robot.efforts()[i])
+          return finish(AdjustFailure::too_heavy, "joint " + robot.link(robot.joint_of_q(i)).name + " needs " +
+                                                      std::to_string(std::abs(tau[i])) + " N m, its effort is " +
+                                                      std::to_string(robot.efforts()[i]) + " N m");
+  }
+  if (low)
+    return finish(AdjustFailure::on_table, "the object's lowest point is " + std::to_string(out.hold_height) +
+                                               " m above the table after the hold");
+  std::string names;
+  for (BodyPart p : lost) names += (names.empty() ? "" : ", ") + std::string(name_of(p));
+  return finish(AdjustFailure::slipped, "after " + std::to_string(opt.hold_iterations) + " holds: moved " +
+                                            std::to_string(out.hold_displacement) + " m, turned " +
+                                            std::to_string(out.hold_rotation) + " rad" +
+                                            (names.empty() ? std::string() : ", let go: " + names));
+}
+
+/// The adjustment of a whole sequence.
+struct SequenceAdjustment {
+  GraspSequence sequence;                     ///< the adjusted sequence (up to the failing keyframe)
+  std::vector<KeyframeAdjustment> keyframes;  ///< per adjusted keyframe (the start not included)
+  AdjustFailure failure = AdjustFailure::none;
+  int failed_keyframe = -1;  ///< index in `keyframes` of the failure
+  [[nodiscard]] bool feasible() const { return failure == AdjustFailure::none; }
+};
+
+/// Whether keyframe k is where the object leaves the table: it records the loss of the table.
+[[nodiscard]] inline bool leaves_table(const Keyframe& k) {
+  return std::ranges::any_of(k.events, [](const PartChange& e) { return e.part == BodyPart::table && !e.gained; });
+}
+
+/// Adjusts every keyframe of a mapped sequence in turn (file comment).
+template <World W>
+SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const PlacedObject& object,
+                                   const GraspSequence& mapped, const AdjustOptions& opt = {}) {
+  SequenceAdjustment out;
+  out.sequence = mapped;
+  out.sequence.keyframes.clear();
+  out.sequence.keyframes.push_back(mapped.keyframes.front());
+  std::optional<Keyframe> previous;
+  std::optional<typename W::Snapshot> held;  // the previous keyframe's held grasp
+  bool first_contact = true;
+  std::vector<Keyframe> queue(mapped.keyframes.begin() + 1, mapped.keyframes.end());
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    Keyframe k = queue[i];
+    if (previous) {  // 7.3.1
+      const std::vector<KeyframeContact> held = [&] {
+        std::vector<KeyframeContact> c = previous->contacts;
+        for (const HandState& h : previous->hands)
+          if (h.contact) c.push_back(*h.contact);
+        return c;
+      }();
+      for (BodyPart p : previous->controlling)
+        if (k.touches(p)) detail::replace_part_contacts(k, p, held);
+    }
+    const bool robot_touches =
+        std::ranges::any_of(k.touching, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; });
+    const bool fix = first_contact && robot_touches;
+    typename W::Snapshot next{};
+    KeyframeAdjustment a =
+        adjust_keyframe(world, robot, object, k, fix, object.X_WO(), opt, held ? &*held : nullptr, &next);
+    held = next;
+    if (robot_touches) first_contact = false;
+    out.keyframes.push_back(a);
+    if (!a.feasible()) {
+      out.failure = a.failure;
+      out.failed_keyframe = static_cast<int>(out.keyframes.size()) - 1;
+      return out;
+    }
+    out.sequence.keyframes.push_back(a.keyframe);
+    previous = a.keyframe;
+    // 7.5: a table-depart copy after the keyframe that leaves the table, unless the last is next
+    if (k.kind != KeyframeKind::table_depart && leaves_table(k) && i + 2 < queue.size()) {
+      Keyframe depart = a.keyframe;
+      depart.kind = KeyframeKind::table_depart;
+      depart.events.clear();
+      depart.avoid_table = true;
+      std::erase_if(depart.contacts, [](const KeyframeContact& c) { return c.part == BodyPart::table; });
+      std::erase(depart.touching, BodyPart::table);
+      queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(i) + 1, depart);
+    }
+  }
+  return out;
+}
+
+}  // namespace wbgrasp

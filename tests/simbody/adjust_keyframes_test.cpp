@@ -1,0 +1,56 @@
+// Keyframe adjustment (ch. 7) on the real simulator: the templates adjusted on their own objects.
+#include "wbgrasp/adjustment/adjust_keyframes.hpp"
+
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "../robot/humanoid_fixture.hpp"
+#include "wbgrasp/io/sequence_json.hpp"
+#include "wbgrasp/simbody/robot_world.hpp"
+
+using namespace wbgrasp;
+
+namespace {
+const std::string templates = std::string(WBGRASP_SOURCE_DIR) + "/examples/data/templates/";
+
+SequenceAdjustment adjust_template(const std::string& name) {
+  const RobotModel& robot = test::humanoid();
+  const GraspSequence s = io::read_sequence(templates + name + ".sequence.json").value();
+  const PlacedObject object = place_on_table(s.object);
+  simbody::RobotWorld world(robot, object);
+  SequenceAdjustment a = adjust_sequence(world, robot, object, s);
+  for (std::size_t i = 0; i < a.keyframes.size(); ++i) {
+    const KeyframeAdjustment& k = a.keyframes[i];
+    std::string methods;
+    for (const MethodOutcome& m : k.minimization.methods)
+      methods += m.method + " " + std::to_string(m.cost) + " (" + std::to_string(m.evaluations) + ") ";
+    MESSAGE(name << " keyframe " << i + 1 << " (" << name_of(k.keyframe.kind) << "): " << name_of(k.failure) << " "
+                 << k.detail << "; quick " << k.minimization.quick_cost << ", " << methods << "winner "
+                 << k.minimization.winner << "; contact loops " << k.contact_iterations << ", holds "
+                 << k.hold_iterations + 1 << ", moved " << k.hold_displacement << " m, turned " << k.hold_rotation
+                 << " rad, height " << k.hold_height << " m, saturation " << k.max_saturation << "; "
+                 << k.simulated_seconds << " s simulated, " << k.wall_seconds << " s wall");
+  }
+  return a;
+}
+}  // namespace
+
+TEST_CASE("adjust_sequence: the palm-top template on its own jar is feasible with 2 keyframes" *
+          doctest::test_suite("physics-long")) {
+  const SequenceAdjustment a = adjust_template("3-palm-top");
+  CHECK(a.feasible());
+  CHECK(a.sequence.keyframes.size() == 3);
+}
+
+TEST_CASE("adjust_sequence: every template on its own object is feasible with the thesis's keyframe counts" *
+          doctest::test_suite("slow")) {
+  const std::vector<std::pair<std::string, std::size_t>> expected{
+      {"1-precision-top", 2}, {"2-precision-side", 2}, {"3-palm-top", 2}, {"4-palm-side", 2},
+      {"5-two-hand", 2},      {"6-over-shoulder", 4},  {"7-under-arm", 6}};
+  for (const auto& [name, count] : expected) {
+    const SequenceAdjustment a = adjust_template(name);
+    CHECK_MESSAGE(a.feasible(), name);
+    CHECK_MESSAGE(a.sequence.keyframes.size() == count + 1, name);
+  }
+}
