@@ -26,6 +26,9 @@ void add_select_command(CLI::App& app, std::function<int()>& action);
 /// Registers `adapt` and `learn`: adapt a template to an object, learn the coefficients (adapt_command.cpp).
 void add_adapt_command(CLI::App& app, std::function<int()>& action);
 
+/// Registers `adjust`: keyframe adjustment of a mapped sequence (adjust_command.cpp).
+void add_adjust_command(CLI::App& app, std::function<int()>& action);
+
 /// Registers `robot` and its subcommand export-urdf: write a robot as URDF and sidecar (robot_command.cpp).
 void add_robot_command(CLI::App& app, std::function<int()>& action);
 

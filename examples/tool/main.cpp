@@ -44,6 +44,7 @@ int run(int argc, char** argv) {
   add_demo_command(app, action);
   add_select_command(app, action);
   add_adapt_command(app, action);
+  add_adjust_command(app, action);
   add_robot_command(app, action);
   try {
     app.parse(argc, argv);

@@ -231,7 +231,9 @@ struct KeyframeAdjustment {
   KeyframeMinimization minimization;
   std::vector<BodyPart> desired;  ///< parts the keyframe's contacts ask for (the table included)
   std::vector<BodyPart> made;     ///< of those, the ones touching after 7.2
-  int contact_iterations = 0, hold_iterations = 0;
+  int contact_iterations = 0;  ///< deepenings of 7.2.2
+  int hold_iterations = 0;     ///< index of the last hold run (internal)
+  int holds = 0;               ///< hold runs of 7.3 (0: the keyframe failed before holding)
   double hold_displacement = 0, hold_rotation = 0;  ///< m, rad, of the last hold
   double hold_height = 0;                           ///< m, the object's lowest point after the last hold
   double max_saturation = 0;                        ///< largest arm servo saturation in the last hold
@@ -415,6 +417,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
       for (Side sd : both_sides)
         for (Eigen::Index i : robot.arm_q_indices(sd)) out.max_saturation = std::max(out.max_saturation, sat[i]);
     }
+    out.holds = out.hold_iterations + 1;
     const detail::DemoSample after = controller.sample(world);
     const std::vector<BodyPart> touching = detail::parts_of(after.touching);
     out.hold_displacement = (after.X_WO.p - before.X_WO.p).norm();

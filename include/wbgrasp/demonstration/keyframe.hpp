@@ -127,6 +127,7 @@ struct SequenceProvenance {
   std::string object;    ///< the object file
   std::string robot;     ///< the robot file
   std::string settings;  ///< the settings that shape the result ("contact analytic, merge window 0.05 s, ...")
+  std::string report;    ///< what the stage found (keyframe adjustment: per keyframe its verdict and loops)
   friend bool operator==(const SequenceProvenance&, const SequenceProvenance&) = default;
 };
 

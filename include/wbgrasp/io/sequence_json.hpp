@@ -29,7 +29,7 @@
 // or a negative force). Times (keyframes' and events') are from 0 to max_stream_seconds, the
 // keyframes' non-decreasing. Every keyframe's q has the first one's length; that it is the robot's
 // configuration size is checked where a sequence meets a robot (check_sequence_robot). Kinds: start, contact, end,
-// table_depart. Part names as in robot/body_part.hpp. "provenance" (optional, five strings, each optional) says who
+// table_depart. Part names as in robot/body_part.hpp. "provenance" (optional, six strings, each optional: tool, source, object, robot, settings, report) says who
 // wrote the file from what (SequenceProvenance); no stage reads it. The first keyframe must be the start and the last
 // the end. Unknown keys and keys given twice are errors; messages name the file, the JSON path and the bad value.
 // Writing is deterministic and atomic.
@@ -151,7 +151,7 @@ inline Keyframe read_keyframe(const JsonField& f) {
 }
 
 inline SequenceProvenance read_provenance(const JsonField& f) {
-  f.expect_object({"tool", "source", "object", "robot", "settings"}, "the provenance");
+  f.expect_object({"tool", "source", "object", "robot", "settings", "report"}, "the provenance");
   SequenceProvenance p;
   auto text = [&](const char* key, std::string& out) {
     if (auto v = f.optional(key)) out = v->string();
@@ -161,6 +161,7 @@ inline SequenceProvenance read_provenance(const JsonField& f) {
   text("object", p.object);
   text("robot", p.robot);
   text("settings", p.settings);
+  text("report", p.report);
   return p;
 }
 
@@ -177,6 +178,7 @@ inline std::string format_provenance(const SequenceProvenance& p) {
   text("object", p.object);
   text("robot", p.robot);
   text("settings", p.settings);
+  text("report", p.report);
   return out + "}";
 }
 

@@ -1,0 +1,193 @@
+// wbgrasp adjust: keyframe adjustment (thesis ch. 7) of a mapped grasp sequence.
+//
+//   wbgrasp adjust SEQUENCE.json --object OBJECT.json [--out ADJUSTED.json] [--json]
+//                  [--robot R.json|R.urdf] [--robot-sidecar FILE]
+//
+// SEQUENCE.json is a mapped sequence (`adapt --out`); OBJECT.json the object it was mapped onto.
+// Every keyframe is minimised (7.1), set up in the simulator and made to touch (7.2), and held
+// under gravity (7.3), with the grasp controller of 7.4 (adjustment/adjust_keyframes.hpp).
+// Prints per keyframe its kind, the desired and the made contacts by part, the loops' iterations,
+// the hold's displacement, rotation and height above the table, the largest arm servo saturation,
+// each method's final cost and the winner, the verdict and reason, wall and simulated seconds.
+// --out writes the adjusted sequence (a grasp-sequence file with each contact's desired distance,
+// each keyframe's controlling parts and table flag, the report in its provenance), atomically, and
+// only when every keyframe is feasible. Exit 0 feasible, 1 infeasible (the reason on stderr too),
+// 2 bad input.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "wbgrasp/adjustment/adjust_keyframes.hpp"
+#include "wbgrasp/io/object_json.hpp"
+#include "wbgrasp/io/sequence_json.hpp"
+#include "wbgrasp/simbody/robot_world.hpp"
+
+namespace wbgrasp::tool {
+
+namespace {
+
+using io::Json;
+
+struct AdjustCommandOptions {
+  std::string sequence;
+  std::string object;
+  std::string robot, robot_sidecar;
+  std::string out;
+  bool json = false;
+};
+
+Json parts_json(std::span<const BodyPart> parts) {
+  Json j = Json::array();
+  for (BodyPart p : parts) j.push_back(name_of(p));
+  return j;
+}
+
+Json keyframe_json(const KeyframeAdjustment& a) {
+  Json methods = Json::array();
+  for (const MethodOutcome& m : a.minimization.methods)
+    methods.push_back({{"method", m.method}, {"cost", m.cost}, {"evaluations", m.evaluations}});
+  Json desired = Json::array();
+  auto add = [&](const KeyframeContact& c) {
+    desired.push_back({{"part", name_of(c.part)}, {"desired_distance", c.desired()}});
+  };
+  for (const KeyframeContact& c : a.keyframe.contacts) add(c);
+  for (const HandState& h : a.keyframe.hands)
+    if (h.contact) add(*h.contact);
+  return Json{{"kind", name_of(a.keyframe.kind)},
+              {"feasible", a.feasible()},
+              {"reason", name_of(a.failure)},
+              {"detail", a.detail},
+              {"desired_parts", parts_json(a.desired)},
+              {"made_parts", parts_json(a.made)},
+              {"controlling", parts_json(a.keyframe.controlling)},
+              {"avoid_table", a.keyframe.avoid_table.value_or(false)},
+              {"contact_iterations", a.contact_iterations},
+              {"holds", a.holds},
+              {"desired_distances", desired},
+              {"hold", {{"displacement", a.hold_displacement},
+                        {"rotation", a.hold_rotation},
+                        {"height_above_table", a.hold_height},
+                        {"max_saturation", a.max_saturation}}},
+              {"minimization", {{"quick_cost", a.minimization.quick_cost},
+                                {"methods", methods},
+                                {"winner", a.minimization.winner},
+                                {"cost", a.minimization.terms.total},
+                                {"deepest_collision", a.minimization.terms.deepest},
+                                {"evaluations", a.minimization.evaluations}}},
+              {"simulated_seconds", a.simulated_seconds},
+              {"wall_seconds", a.wall_seconds}};
+}
+
+std::string keyframe_line(std::size_t i, const KeyframeAdjustment& a) {
+  std::string parts;
+  for (BodyPart p : a.made) parts += (parts.empty() ? "" : ",") + std::string(name_of(p));
+  std::string line = "keyframe " + std::to_string(i + 1) + " (" + std::string(name_of(a.keyframe.kind)) + "): " +
+                     (a.feasible() ? "feasible" : std::string(name_of(a.failure))) + "; made " +
+                     (parts.empty() ? "-" : parts) + "; contact loops " + std::to_string(a.contact_iterations) +
+                     ", holds " + std::to_string(a.holds) + "; moved " + num(a.hold_displacement) +
+                     " m, turned " + num(a.hold_rotation) + " rad, lowest point " + num(a.hold_height) +
+                     " m, saturation " + num(a.max_saturation) + "; winner " + a.minimization.winner + " (" +
+                     num(a.minimization.terms.total) + "); " + num(a.simulated_seconds) + " s simulated, " +
+                     num(a.wall_seconds) + " s wall";
+  if (!a.detail.empty()) line += "; " + a.detail;
+  return line;
+}
+
+int run_adjust(const AdjustCommandOptions& opt) {
+  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
+  if (!robot) return exit_bad_input;
+  std::optional<GraspSequence> seq = read_or_report(io::read_sequence(opt.sequence));
+  if (!seq) return exit_bad_input;
+  if (auto c = io::check_sequence_robot(*seq, robot->configuration_size(), opt.sequence); !c) {
+    report(c.error().message);
+    return exit_bad_input;
+  }
+  const std::optional<ObjectModel> m = read_or_report(io::read_object(opt.object));
+  if (!m) return exit_bad_input;
+  if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
+  const PlacedObject placed = place_on_table(*m);
+  if (!placeable_or_report(*robot, seq->keyframes.front().q, placed, opt.object)) return exit_bad_input;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  SequenceAdjustment a;
+  try {
+    simbody::RobotWorld world(*robot, placed);
+    a = adjust_sequence(world, *robot, placed, *seq);
+  } catch (const simbody::SimulationFailure& e) {
+    report(opt.sequence + ": the simulation failed at " + num(e.time()) + " s: " + e.why());
+    return exit_failed;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::string lines;
+  for (std::size_t i = 0; i < a.keyframes.size(); ++i) lines += keyframe_line(i, a.keyframes[i]) + "\n";
+  if (a.feasible() && !opt.out.empty()) {
+    GraspSequence out = a.sequence;
+    SequenceProvenance p = seq->provenance.value_or(SequenceProvenance{});
+    p.tool = std::string("wbgrasp ") + WBGRASP_VERSION + " adjust";
+    p.source = std::filesystem::path(opt.sequence).filename().string();
+    p.object = std::filesystem::path(opt.object).filename().string();
+    p.robot = std::filesystem::path(robot_file_of(opt.robot)).filename().string();
+    p.report = lines.substr(0, lines.empty() ? 0 : lines.size() - 1);
+    out.provenance = p;
+    out.object = *m;
+    if (auto w = io::write_sequence(opt.out, out); !w) {
+      report(w.error().message);
+      return exit_failed;
+    }
+  }
+  if (opt.json) {
+    Json ks = Json::array();
+    for (const KeyframeAdjustment& k : a.keyframes) ks.push_back(keyframe_json(k));
+    Json j{{"sequence", opt.sequence},
+           {"object", opt.object},
+           {"feasible", a.feasible()},
+           {"reason", name_of(a.failure)},
+           {"keyframes", ks},
+           {"adjusted_keyframes", a.feasible() ? static_cast<int>(a.sequence.keyframes.size()) - 1 : 0},
+           {"wall_seconds", wall}};
+    if (a.feasible() && !opt.out.empty()) j["out"] = opt.out;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << opt.sequence << " on " << opt.object << ": " << (a.feasible() ? "feasible" : "infeasible") << ", "
+              << a.keyframes.size() << " keyframes adjusted in " << num(wall) << " s\n"
+              << lines;
+    if (a.feasible() && !opt.out.empty()) std::cout << "wrote " << opt.out << "\n";
+  }
+  if (!a.feasible()) {
+    const KeyframeAdjustment& f = a.keyframes[static_cast<std::size_t>(a.failed_keyframe)];
+    report(opt.sequence + ": keyframe " + std::to_string(a.failed_keyframe + 1) + " is infeasible: " +
+           std::string(name_of(f.failure)) + (f.detail.empty() ? "" : " (" + f.detail + ")"));
+    const int rc = finish_output();
+    return rc == exit_ok ? exit_failed : rc;
+  }
+  return finish_output();
+}
+
+}  // namespace
+
+void add_adjust_command(CLI::App& app, std::function<int()>& action) {
+  auto opt = std::make_shared<AdjustCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "adjust",
+      "Adjust a mapped grasp sequence until every keyframe makes its contacts and holds the object "
+      "under gravity (thesis ch. 7). Exit 0 feasible, 1 infeasible (reason on stderr), 2 bad input.");
+  cmd->add_option("sequence", opt->sequence, "The mapped sequence (adapt --out)")->required()->type_name("SEQ.json");
+  cmd->add_option("--object", opt->object, "The object the sequence was mapped onto")
+      ->required()
+      ->type_name("OBJECT.json");
+  cmd->add_option("--out", opt->out, "Write the adjusted sequence here (only when feasible)")
+      ->type_name("ADJUSTED.json");
+  cmd->add_flag("--json", opt->json, "Print the report as JSON");
+  add_robot_options(cmd, opt->robot, opt->robot_sidecar);
+  cmd->callback([opt, &action] { action = [opt] { return run_adjust(*opt); }; });
+}
+
+}  // namespace wbgrasp::tool
