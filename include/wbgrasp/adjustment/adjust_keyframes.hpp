@@ -208,7 +208,7 @@ struct AdjustOptions {
   KeyframeMinimizationOptions minimization{};
   GraspControllerOptions controller{};
   NloptSettings controller_optimizer{NloptAlgorithm::lbfgs, 300, 1e-6, 1e-10, 0, 0.1, FiniteDifference::forward};
-  double settle_timeout = 3.0;                             ///< s of simulated time a drive may take to settle
+  double settle_timeout = 5.0;                             ///< s of simulated time a drive may take to settle
   int contact_iterations = 4;                              ///< 7.2.2's loop
   double contact_deepen = 0.002;                           ///< m per iteration
   int hold_iterations = 3;                                 ///< 7.3's loop
@@ -361,7 +361,9 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   if (!first.settled) {
     out.simulated_seconds = world.time() - t0;
     return finish(AdjustFailure::controller_did_not_settle,
-                  "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s");
+                  "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s (watched value " +
+                      std::to_string(first.unsettled_index) + " at " + std::to_string(first.unsettled_ratio) +
+                      " x its tolerance)");
   }
   for (;; ++out.contact_iterations) {
     const detail::DemoSample s = controller.sample(world);

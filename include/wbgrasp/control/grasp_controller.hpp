@@ -39,6 +39,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <tuple>
 #include <span>
 #include <vector>
 
@@ -84,7 +85,12 @@ struct DriveResult {
   int steps = 0;              ///< control steps
   long evaluations = 0;       ///< cost evaluations
   double max_saturation = 0;  ///< the largest arm servo saturation sampled (0..1)
-  ControlStep last;           ///< the last control step
+  /// What kept it from settling at the end: the watched value farthest from its average (arm
+  /// angles 0-13, hand angles, then the object's position and quaternion; SettleDetector::worst)
+  /// and its error over its tolerance.
+  Eigen::Index unsettled_index = 0;
+  double unsettled_ratio = 0;
+  ControlStep last;  ///< the last control step
 };
 
 namespace detail {
@@ -299,10 +305,9 @@ class GraspController {
       const Eigen::VectorXd sat = world.servo_saturation();
       for (Eigen::Index i : arm_indices_()) out.max_saturation = std::max(out.max_saturation, sat[i]);
       const Eigen::VectorXd q = world.q();
-      const Eigen::VectorXd arms = arm_vector(q), hands = hand_vector(q);
-      Eigen::VectorXd watched(arms.size() + hands.size());  // arms, then hands (settle_detector.hpp)
-      watched << arms, hands;
-      if (settle.update(watched, world.object_pose())) {
+      const bool settled = settle.update(arm_vector(q), world.object_pose(), hand_vector(q));
+      std::tie(out.unsettled_index, out.unsettled_ratio) = settle.worst();
+      if (settled) {
         out.settled = true;
         break;
       }

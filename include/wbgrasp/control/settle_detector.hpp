@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <utility>
 #include <stdexcept>
 
 #include "wbgrasp/concepts/geometry.hpp"
@@ -24,7 +25,10 @@ namespace wbgrasp {
 
 /// How close each running average must be to its current value, and after how many samples.
 struct SettleTolerances {
-  double angle = 2e-3;       ///< rad, each joint angle
+  double angle = 2e-3;       ///< rad, each arm angle
+  /// rad, each extra angle (the grasp controller's hand angles: a closing hand moves about 0.03 rad
+  /// per 20 ms period, 0.27 rad of lag, while a finger's force control may hunt by a few hundredths)
+  double extra_angle = 0.1;
   double position = 5e-4;    ///< m, each coordinate of the object's position
   double quaternion = 1e-3;  ///< each quaternion component (about 2e-3 rad of rotation)
   int min_samples = 10;      ///< updates before the detector may say settled
@@ -42,12 +46,14 @@ class SettleDetector {
   /// Adds a sample (the 14 arm angles, right arm first as the caller chooses, any other joint
   /// angles to watch, and the object pose) and returns whether the scene is settled now. Every
   /// sample must have the same number of angles (a new count starts again).
-  bool update(const Eigen::Ref<const Eigen::VectorXd>& arm_angles, const RigidTransform<double>& X_WO) {
+  bool update(const Eigen::Ref<const Eigen::VectorXd>& arm_angles, const RigidTransform<double>& X_WO,
+              const Eigen::Ref<const Eigen::VectorXd>& extra_angles = Eigen::VectorXd()) {
     Eigen::Quaterniond q(X_WO.R);
     if (samples_ > 0 && q.coeffs().dot(last_q_.coeffs()) < 0) q.coeffs() = -q.coeffs();
     last_q_ = q;
-    Eigen::VectorXd v(arm_angles.size() + 7);
-    v << arm_angles, X_WO.p, q.coeffs();
+    const Eigen::Index n = arm_angles.size(), m = extra_angles.size();
+    Eigen::VectorXd v(n + m + 7);
+    v << arm_angles, extra_angles, X_WO.p, q.coeffs();
     if (samples_ == 0 || v.size() != average_.size()) {
       average_ = v;
       samples_ = 1;
@@ -56,14 +62,19 @@ class SettleDetector {
     }
     average_ = tol_.decay * average_ + (1 - tol_.decay) * v;
     ++samples_;
-    const Eigen::Index n = arm_angles.size();
     const Eigen::VectorXd e = (average_ - v).cwiseAbs();
-    settled_ = samples_ >= tol_.min_samples && (n == 0 || e.head(n).maxCoeff() <= tol_.angle) &&
-               e.segment<3>(n).maxCoeff() <= tol_.position && e.tail<4>().maxCoeff() <= tol_.quaternion;
+    Eigen::VectorXd ratio(e.size());
+    ratio << e.head(n) / tol_.angle, e.segment(n, m) / tol_.extra_angle, e.segment<3>(n + m) / tol_.position,
+        e.tail<4>() / tol_.quaternion;
+    worst_.second = ratio.maxCoeff(&worst_.first);
+    settled_ = samples_ >= tol_.min_samples && worst_.second <= 1;
     return settled_;
   }
 
   [[nodiscard]] bool settled() const { return settled_; }
+  /// The value farthest from its average relative to its tolerance at the last update: its index
+  /// (arm angles, extra angles, position x, y, z, quaternion x, y, z, w) and that ratio (> 1: not settled).
+  [[nodiscard]] std::pair<Eigen::Index, double> worst() const { return worst_; }
   [[nodiscard]] int samples() const { return samples_; }
   /// The averages: arm angles, position, quaternion (x, y, z, w).
   [[nodiscard]] const Eigen::VectorXd& averages() const { return average_; }
@@ -74,6 +85,7 @@ class SettleDetector {
   Eigen::Quaterniond last_q_ = Eigen::Quaterniond::Identity();
   int samples_ = 0;
   bool settled_ = false;
+  std::pair<Eigen::Index, double> worst_{0, 0.0};
 };
 
 }  // namespace wbgrasp
