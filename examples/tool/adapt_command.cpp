@@ -3,14 +3,18 @@
 //
 //   wbgrasp adapt OBJECT.json [--template ID] [--database FILE] [--coefficients FILE]
 //                 [--robot R.json|R.urdf] [--robot-sidecar FILE]
-//                 [--group-sets thesis|contiguous-runs|with-gaps] [--top N] [--out SEQ.json] [--json]
+//                 [--group-sets thesis|contiguous-runs|with-gaps] [--top N] [--out SEQ.json]
+//                 [--candidate K] [--json]
 //
 // Without --template the template is the database's choice (select). Every candidate (functional
 // group sets of both objects, rotation, flip; 6.2) is scored by the ten penalties and ranked by
 // quality with the coefficients (default: the shipped, learned examples/data/adaptation/
 // coefficients.json). Prints the candidates best first, each with its groups, rotation, flip,
 // quality and ten penalties, then the best one's mapped contacts; --out writes the template's
-// sequence mapped onto the object through the best candidate (a grasp-sequence file, atomically).
+// sequence mapped onto the object through the best candidate (a grasp-sequence file, atomically),
+// or through the K-th ranked one with --candidate K (1-based; 1, the best, by default): the
+// fallbacks when the best fails later. K must be from 1 to the number of candidates, which is only
+// known once they are ranked: a bad K exits 2 after ranking, before anything is written.
 //
 //   wbgrasp learn [--labels FILE] [--database FILE] [--robot R.json|R.urdf] [--robot-sidecar FILE]
 //                 [--out FILE] [--iterations N] [--seed S] [--leave-one-out]
@@ -22,6 +26,8 @@
 // the learning out of sample: each object ranked by coefficients learned on all the others.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <functional>
 #include <iostream>
@@ -54,6 +60,7 @@ struct AdaptCommandOptions {
   std::string group_sets;  // empty: the coefficients file's
   std::size_t top = 10;
   std::string out;
+  std::string candidate = "1";  // --candidate K, 1-based; checked once the candidates are counted
   bool json = false;
 };
 
@@ -115,9 +122,25 @@ const GraspSequence* template_or_report(const AdaptCommandOptions& opt, const Te
   return templ;
 }
 
+/// --candidate's K (1-based) if it is a whole number from 1 to `candidates`; nullopt after
+/// reporting the option, the value and the number of candidates.
+std::optional<std::size_t> candidate_or_report(const std::string& value, std::size_t candidates) {
+  std::size_t k = 0;
+  const char* first = value.data();
+  const char* last = first + value.size();
+  const bool digits = !value.empty() && std::all_of(first, last, [](char c) { return c >= '0' && c <= '9'; });
+  const auto [end, ec] = std::from_chars(first, last, k);
+  const bool whole = digits && end == last && ec == std::errc();
+  if (whole && k >= 1 && k <= candidates) return k;
+  report("--candidate: must be a whole number from 1 to " + std::to_string(candidates) + " (there are " +
+         std::to_string(candidates) + (candidates == 1 ? " candidate" : " candidates") + "), got " +
+         (digits ? value : io::json_string(value)));
+  return std::nullopt;
+}
+
 /// What the mapped sequence file says of where it came from (inputs by file name).
 SequenceProvenance adapt_provenance(const AdaptCommandOptions& opt, int template_id, const GraspSequence& templ,
-                                    const AdaptOptions& ao, std::size_t candidates) {
+                                    const AdaptOptions& ao, std::size_t candidate, std::size_t candidates) {
   namespace fs = std::filesystem;
   SequenceProvenance p;
   p.tool = "wbgrasp " WBGRASP_VERSION " adapt";
@@ -125,8 +148,9 @@ SequenceProvenance adapt_provenance(const AdaptCommandOptions& opt, int template
              fs::path(opt.database).filename().string();
   p.object = fs::path(opt.object).filename().string();
   p.robot = fs::path(opt.robot).filename().string();
-  p.settings = "candidate 1 of " + std::to_string(candidates) + " by quality, " + std::string(name_of(ao.match.rules)) +
-               " group sets, coefficients " + fs::path(opt.coefficients).filename().string();
+  p.settings = "candidate " + std::to_string(candidate) + " of " + std::to_string(candidates) + " by quality, " +
+               std::string(name_of(ao.match.rules)) + " group sets, coefficients " +
+               fs::path(opt.coefficients).filename().string();
   return p;
 }
 
@@ -138,7 +162,8 @@ struct AdaptRun {
   const GraspSequence& templ;
   const AdaptOptions& options;
   const Adaptation& adaptation;
-  const GraspSequence& mapped;
+  const GraspSequence& best;  ///< mapped through the best candidate: the contacts printed
+  std::size_t candidate;      ///< --candidate's K: the one --out wrote
   double ms;
 };
 
@@ -156,8 +181,8 @@ void print_adapt_json(const AdaptRun& r) {
                      {"penalties", penalties_json(c.penalties)}});
   }
   Json contacts = Json::array();
-  for_each_mapped_contact(r.mapped, [&](std::size_t k, const KeyframeContact& c) {
-    Json j = contact_json(c, r.mapped.keyframes[k].X_WO);
+  for_each_mapped_contact(r.best, [&](std::size_t k, const KeyframeContact& c) {
+    Json j = contact_json(c, r.best.keyframes[k].X_WO);
     j["keyframe"] = k;
     contacts.push_back(j);
   });
@@ -167,6 +192,8 @@ void print_adapt_json(const AdaptRun& r) {
                  {"template_name", r.templ.name},
                  {"group_sets", name_of(r.options.match.rules)},
                  {"candidate_count", r.adaptation.candidates.size()},
+                 {"out", r.opt.out.empty() ? Json(nullptr) : Json(r.opt.out)},
+                 {"written_candidate", r.opt.out.empty() ? Json(nullptr) : Json(r.candidate)},
                  {"arm_fits", r.adaptation.arm_fits},
                  {"milliseconds", r.ms},
                  {"candidates", cands},
@@ -193,11 +220,12 @@ void print_adapt_text(const AdaptRun& r) {
   }
   if (shown < cands.size()) std::cout << "  ... " << cands.size() - shown << " more (--top, --json)\n";
   std::cout << "mapped contacts of the best candidate (object frame; world at the keyframe's guessed pose):\n";
-  for_each_mapped_contact(r.mapped, [&](std::size_t k, const KeyframeContact& c) {
+  for_each_mapped_contact(r.best, [&](std::size_t k, const KeyframeContact& c) {
     std::cout << "  keyframe " << k << "  " << name_of(c.part) << "  p_O " << vec(c.p_O) << "  p_W "
-              << vec(r.mapped.keyframes[k].X_WO * c.p_O) << "\n";
+              << vec(r.best.keyframes[k].X_WO * c.p_O) << "\n";
   });
-  if (!r.opt.out.empty()) std::cout << "wrote " << r.opt.out << "\n";
+  if (!r.opt.out.empty())
+    std::cout << "wrote " << r.opt.out << " (candidate " << r.candidate << " of " << cands.size() << ")\n";
 }
 
 int run_adapt(const AdaptCommandOptions& opt) {
@@ -225,15 +253,23 @@ int run_adapt(const AdaptCommandOptions& opt) {
     report(opt.object + ": no candidate alignment with template " + std::to_string(template_id));
     return exit_failed;
   }
-  GraspSequence mapped = map_sequence(*robot, *templ, placed, a.candidates.front().match);
-  mapped.provenance = adapt_provenance(opt, template_id, *templ, *ao, a.candidates.size());
+  const std::optional<std::size_t> k = candidate_or_report(opt.candidate, a.candidates.size());
+  if (!k) return exit_bad_input;
+  GraspSequence best = map_sequence(*robot, *templ, placed, a.candidates.front().match);
+  best.provenance = adapt_provenance(opt, template_id, *templ, *ao, 1, a.candidates.size());
+  GraspSequence chosen;  // the K-th candidate's, when it is not the best
+  if (*k != 1) {
+    chosen = map_sequence(*robot, *templ, placed, a.candidates[*k - 1].match);
+    chosen.provenance = adapt_provenance(opt, template_id, *templ, *ao, *k, a.candidates.size());
+  }
+  const GraspSequence& mapped = *k == 1 ? best : chosen;
   if (!opt.out.empty()) {
     if (auto w = io::write_sequence(opt.out, mapped); !w) {
       report(w.error().message);
       return exit_failed;
     }
   }
-  const AdaptRun run{opt, *m, template_id, *templ, *ao, a, mapped, ms};
+  const AdaptRun run{opt, *m, template_id, *templ, *ao, a, best, *k, ms};
   if (opt.json)
     print_adapt_json(run);
   else
@@ -330,7 +366,8 @@ void add_adapt_command(CLI::App& app, std::function<int()>& action) {
   CLI::App* cmd = app.add_subcommand(
       "adapt",
       "Adapt a template grasp to an object (thesis ch. 6): score every functional-group, rotation and flip "
-      "candidate by the ten penalties, rank them by quality, and map the template's contacts through the best");
+      "candidate by the ten penalties, rank them by quality, and map the template's contacts through the best "
+      "(--out: through the best, or the K-th of --candidate K)");
   cmd->add_option("object", opt->object, "Object file (.json)")->required()->type_name("OBJECT.json");
   cmd->add_option("--template", opt->template_id, "Template id (1-7); default: the database's choice")
       ->check(CLI::Range(1, 7))
@@ -344,8 +381,16 @@ void add_adapt_command(CLI::App& app, std::function<int()>& action) {
                   "Group-set reading instead of the coefficients': thesis, contiguous-runs, with-gaps")
       ->type_name("R");
   cmd->add_option("--top", opt->top, "Candidates to print (text)")->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--out", opt->out, "Write the sequence mapped through the best candidate")->type_name("SEQ.json");
-  cmd->add_flag("--json", opt->json, "Print a JSON document: every candidate with its penalties, the best's contacts");
+  cmd->add_option("--out", opt->out, "Write the sequence mapped through the best candidate (or --candidate's)")
+      ->type_name("SEQ.json");
+  cmd->add_option("--candidate", opt->candidate,
+                  "Which ranked candidate --out maps through, 1-based: 1 is the best; at most the number of "
+                  "candidates")
+      ->capture_default_str()
+      ->type_name("K");
+  cmd->add_flag("--json", opt->json,
+                "Print a JSON document: every candidate with its penalties, the best's contacts, --out and the "
+                "candidate written");
   cmd->callback([opt, &action] { action = [opt] { return run_adapt(*opt); }; });
 
   auto lopt = std::make_shared<LearnCommandOptions>();
