@@ -71,16 +71,18 @@ Json keyframe_json(const KeyframeAdjustment& a) {
               {"contact_iterations", a.contact_iterations},
               {"holds", a.holds},
               {"desired_distances", desired},
-              {"hold", {{"displacement", a.hold_displacement},
-                        {"rotation", a.hold_rotation},
-                        {"height_above_table", a.hold_height},
-                        {"max_saturation", a.max_saturation}}},
-              {"minimization", {{"quick_cost", a.minimization.quick_cost},
-                                {"methods", methods},
-                                {"winner", a.minimization.winner},
-                                {"cost", a.minimization.terms.total},
-                                {"deepest_collision", a.minimization.terms.deepest},
-                                {"evaluations", a.minimization.evaluations}}},
+              {"hold",
+               {{"displacement", a.hold_displacement},
+                {"rotation", a.hold_rotation},
+                {"height_above_table", a.hold_height},
+                {"max_saturation", a.max_saturation}}},
+              {"minimization",
+               {{"quick_cost", a.minimization.quick_cost},
+                {"methods", methods},
+                {"winner", a.minimization.winner},
+                {"cost", a.minimization.terms.total},
+                {"deepest_collision", a.minimization.terms.deepest},
+                {"evaluations", a.minimization.evaluations}}},
               {"simulated_seconds", a.simulated_seconds},
               {"wall_seconds", a.wall_seconds}};
 }
@@ -88,12 +90,12 @@ Json keyframe_json(const KeyframeAdjustment& a) {
 std::string keyframe_line(std::size_t i, const KeyframeAdjustment& a) {
   std::string parts;
   for (BodyPart p : a.made) parts += (parts.empty() ? "" : ",") + std::string(name_of(p));
-  std::string line = "keyframe " + std::to_string(i + 1) + " (" + std::string(name_of(a.keyframe.kind)) + "): " +
-                     (a.feasible() ? "feasible" : std::string(name_of(a.failure))) + "; made " +
+  std::string line = "keyframe " + std::to_string(i + 1) + " (" + std::string(name_of(a.keyframe.kind)) +
+                     "): " + (a.feasible() ? "feasible" : std::string(name_of(a.failure))) + "; made " +
                      (parts.empty() ? "-" : parts) + "; contact loops " + std::to_string(a.contact_iterations) +
-                     ", holds " + std::to_string(a.holds) + "; moved " + num(a.hold_displacement) +
-                     " m, turned " + num(a.hold_rotation) + " rad, lowest point " + num(a.hold_height) +
-                     " m, saturation " + num(a.max_saturation) + "; winner " + a.minimization.winner + " (" +
+                     ", holds " + std::to_string(a.holds) + "; moved " + num(a.hold_displacement) + " m, turned " +
+                     num(a.hold_rotation) + " rad, lowest point " + num(a.hold_height) + " m, saturation " +
+                     num(a.max_saturation) + "; winner " + a.minimization.winner + " (" +
                      num(a.minimization.terms.total) + "); " + num(a.simulated_seconds) + " s simulated, " +
                      num(a.wall_seconds) + " s wall";
   if (!a.detail.empty()) line += "; " + a.detail;
@@ -163,8 +165,8 @@ int run_adjust(const AdjustCommandOptions& opt) {
   }
   if (!a.feasible()) {
     const KeyframeAdjustment& f = a.keyframes[static_cast<std::size_t>(a.failed_keyframe)];
-    report(opt.sequence + ": keyframe " + std::to_string(a.failed_keyframe + 1) + " is infeasible: " +
-           std::string(name_of(f.failure)) + (f.detail.empty() ? "" : " (" + f.detail + ")"));
+    report(opt.sequence + ": keyframe " + std::to_string(a.failed_keyframe + 1) +
+           " is infeasible: " + std::string(name_of(f.failure)) + (f.detail.empty() ? "" : " (" + f.detail + ")"));
     const int rc = finish_output();
     return rc == exit_ok ? exit_failed : rc;
   }

@@ -9,7 +9,8 @@
 //      from that guess, by three methods from it (NLopt's SLSQP on finite differences, NLopt's
 //      Nelder-Mead, our simulated annealer); the lowest value wins. The first keyframe with a robot
 //      part touching keeps the object at its real resting pose (it has not moved yet).
-//   2. making contact (7.2): the world reset there without gravity, the hands commanded, the grasp
+//   2. making contact (7.2): the world reset there without gravity (ours: with gravity while the
+//      keyframe wants the object on the table, whose friction then holds it), the hands commanded, the grasp
 //      controller (7.4) driving to the keyframe until the scene settles; then the loop of 7.2.2: the
 //      desired contacts that are not made (a part of the keyframe's contacts, the table included,
 //      not touching the object) have their desired distance deepened by contact_deepen, the
@@ -229,11 +230,11 @@ struct KeyframeAdjustment {
   AdjustFailure failure = AdjustFailure::none;
   std::string detail;  ///< a sentence on the failure (which part, how far), empty on success
   KeyframeMinimization minimization;
-  std::vector<BodyPart> desired;  ///< parts the keyframe's contacts ask for (the table included)
-  std::vector<BodyPart> made;     ///< of those, the ones touching after 7.2
-  int contact_iterations = 0;  ///< deepenings of 7.2.2
-  int hold_iterations = 0;     ///< index of the last hold run (internal)
-  int holds = 0;               ///< hold runs of 7.3 (0: the keyframe failed before holding)
+  std::vector<BodyPart> desired;                    ///< parts the keyframe's contacts ask for (the table included)
+  std::vector<BodyPart> made;                       ///< of those, the ones touching after 7.2
+  int contact_iterations = 0;                       ///< deepenings of 7.2.2
+  int hold_iterations = 0;                          ///< index of the last hold run (internal)
+  int holds = 0;                                    ///< hold runs of 7.3 (0: the keyframe failed before holding)
   double hold_displacement = 0, hold_rotation = 0;  ///< m, rad, of the last hold
   double hold_height = 0;                           ///< m, the object's lowest point after the last hold
   double max_saturation = 0;                        ///< largest arm servo saturation in the last hold
@@ -355,7 +356,10 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     world.restore(*start);
   else
     world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO);
-  world.set_gravity(false);
+  // ours: gravity stays on while the keyframe wants the object on the table (without it the table
+  // gives no friction and the fingers turn the object for ever); off otherwise, as 7.2 says
+  const bool on_table = detail::contains(out.desired, BodyPart::table);
+  world.set_gravity(on_table);
   const double t0 = world.time();
   const DriveResult first = controller.drive(world, k, opt.settle_timeout, opt.force);
   if (!first.settled) {

@@ -39,8 +39,8 @@
 #include <array>
 #include <cmath>
 #include <optional>
-#include <tuple>
 #include <span>
+#include <tuple>
 #include <vector>
 
 #include "wbgrasp/concepts/optimizer.hpp"

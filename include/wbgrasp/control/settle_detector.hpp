@@ -16,8 +16,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 #include "wbgrasp/concepts/geometry.hpp"
 
@@ -25,7 +25,7 @@ namespace wbgrasp {
 
 /// How close each running average must be to its current value, and after how many samples.
 struct SettleTolerances {
-  double angle = 2e-3;       ///< rad, each arm angle
+  double angle = 2e-3;  ///< rad, each arm angle
   /// rad, each extra angle (the grasp controller's hand angles: a closing hand moves about 0.03 rad
   /// per 20 ms period, 0.27 rad of lag, while a finger's force control may hunt by a few hundredths)
   double extra_angle = 0.1;

@@ -134,7 +134,8 @@ class Simulation {
   void reset(const Eigen::VectorXd& q, const RigidTransform<double>& X_WO);
   /// Gravity (-9.81 m/s^2 along world z) on or off, from now on.
   void set_gravity(bool on);
-  /// The table top in place or removed (7.5), from now on.
+  /// The table top in place or removed, from now on: a diagnostic switch (the thesis keeps the
+  /// table in every stage; 7.5 considered removing it and rejected that).
   void set_table(bool on);
   [[nodiscard]] bool gravity() const;
   [[nodiscard]] bool table() const;
