@@ -46,7 +46,8 @@ struct MinimizationResult {
 /// A cost: double f(const Eigen::VectorXd& x), called only with x inside the bounds.
 template <class F>
 concept CostFunction = std::invocable<F&, const Eigen::VectorXd&> &&
-                       std::convertible_to<std::invoke_result_t<F&, const Eigen::VectorXd&>, double>;
+                       std::convertible_to < std::invoke_result_t<F&, const Eigen::VectorXd&>,
+double > ;
 
 namespace detail {
 /// The least a cost offers, for checking optimisers against the concept.
@@ -59,7 +60,8 @@ struct CostArchetype {
 /// the bounds), never a point outside them; `o.name()` names the method for reports. Models take
 /// any CostFunction; the concept checks them with the archetype cost F.
 template <class O, class F = detail::CostArchetype>
-concept Optimizer = CostFunction<F> && requires(O& o, const O& co, F& f, const BoxBounds& b, const Eigen::VectorXd& x0) {
+concept Optimizer = CostFunction<F> &&
+    requires(O& o, const O& co, F& f, const BoxBounds& b, const Eigen::VectorXd& x0) {
   { o.minimize(f, b, x0) } -> std::convertible_to<MinimizationResult>;
   { co.name() } -> std::convertible_to<std::string_view>;
 };

@@ -29,10 +29,10 @@
 // or a negative force). Times (keyframes' and events') are from 0 to max_stream_seconds, the
 // keyframes' non-decreasing. Every keyframe's q has the first one's length; that it is the robot's
 // configuration size is checked where a sequence meets a robot (check_sequence_robot). Kinds: start, contact, end,
-// table_depart. Part names as in robot/body_part.hpp. "provenance" (optional, six strings, each optional: tool, source, object, robot, settings, report) says who
-// wrote the file from what (SequenceProvenance); no stage reads it. The first keyframe must be the start and the last
-// the end. Unknown keys and keys given twice are errors; messages name the file, the JSON path and the bad value.
-// Writing is deterministic and atomic.
+// table_depart. Part names as in robot/body_part.hpp. "provenance" (optional, six strings, each optional: tool, source,
+// object, robot, settings, report) says who wrote the file from what (SequenceProvenance); no stage reads it. The first
+// keyframe must be the start and the last the end. Unknown keys and keys given twice are errors; messages name the
+// file, the JSON path and the bad value. Writing is deterministic and atomic.
 #pragma once
 
 #include <cmath>
