@@ -193,7 +193,13 @@ class GraspController {
         optimizer_(std::move(optimizer)),
         options_(options),
         data_(traits::make_data(robot)),
-        X_OM_(object.X_WO().inverse() * object.X_WM) {}
+        X_OM_(object.X_WO().inverse() * object.X_WM) {
+    std::size_t k = 0;
+    for (Side s : KeyframeCost<R>::arm_sides)
+      for (Eigen::Index i : traits::arm_q_indices(robot, s)) arm_[k++] = i;
+    for (Side s : both_sides)
+      for (Eigen::Index i : traits::hand_q_indices(robot, s)) hand_.push_back(i);
+  }
 
   [[nodiscard]] const GraspControllerOptions& options() const { return options_; }
   /// Forgets phase 2's reference pose (the next step starts it at the object's pose): after a
@@ -318,38 +324,24 @@ class GraspController {
   }
 
  private:
-  [[nodiscard]] std::array<Eigen::Index, 2 * arm_joint_count> arm_indices_() const {
-    std::array<Eigen::Index, 2 * arm_joint_count> a{};
-    std::size_t k = 0;
-    for (Side s : KeyframeCost<R>::arm_sides)
-      for (Eigen::Index i : traits::arm_q_indices(*robot_, s)) a[k++] = i;
-    return a;
-  }
-  [[nodiscard]] std::vector<Eigen::Index> hand_indices_() const {
-    std::vector<Eigen::Index> h;
-    for (Side s : both_sides)
-      for (Eigen::Index i : traits::hand_q_indices(*robot_, s)) h.push_back(i);
-    return h;
-  }
+  [[nodiscard]] const std::array<Eigen::Index, 2 * arm_joint_count>& arm_indices_() const { return arm_; }
+  [[nodiscard]] const std::vector<Eigen::Index>& hand_indices_() const { return hand_; }
   [[nodiscard]] Eigen::VectorXd arm_vector(const Eigen::VectorXd& q) const {
     Eigen::VectorXd x(2 * static_cast<Eigen::Index>(arm_joint_count));
-    const auto a = arm_indices_();
-    for (std::size_t k = 0; k < a.size(); ++k) x[static_cast<Eigen::Index>(k)] = q[a[k]];
+    for (std::size_t k = 0; k < arm_.size(); ++k) x[static_cast<Eigen::Index>(k)] = q[arm_[k]];
     return x;
   }
   [[nodiscard]] Eigen::VectorXd hand_vector(const Eigen::VectorXd& q) const {
-    const std::vector<Eigen::Index> h = hand_indices_();
-    Eigen::VectorXd x(static_cast<Eigen::Index>(h.size()));
-    for (std::size_t k = 0; k < h.size(); ++k) x[static_cast<Eigen::Index>(k)] = q[h[k]];
+    Eigen::VectorXd x(static_cast<Eigen::Index>(hand_.size()));
+    for (std::size_t k = 0; k < hand_.size(); ++k) x[static_cast<Eigen::Index>(k)] = q[hand_[k]];
     return x;
   }
   [[nodiscard]] BoxBounds arm_bounds() const {
     BoxBounds b{Eigen::VectorXd(2 * static_cast<Eigen::Index>(arm_joint_count)),
                 Eigen::VectorXd(2 * static_cast<Eigen::Index>(arm_joint_count))};
-    const auto a = arm_indices_();
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      b.lower[static_cast<Eigen::Index>(k)] = traits::lower_limits(*robot_)[a[k]];
-      b.upper[static_cast<Eigen::Index>(k)] = traits::upper_limits(*robot_)[a[k]];
+    for (std::size_t k = 0; k < arm_.size(); ++k) {
+      b.lower[static_cast<Eigen::Index>(k)] = traits::lower_limits(*robot_)[arm_[k]];
+      b.upper[static_cast<Eigen::Index>(k)] = traits::upper_limits(*robot_)[arm_[k]];
     }
     return b;
   }
@@ -360,7 +352,9 @@ class GraspController {
   GraspControllerOptions options_;
   robot_data_t<R> data_;
   RigidTransform<double> X_OM_;
-  std::optional<RigidTransform<double>> reference_;  ///< phase 2's object pose of the last step
+  std::optional<RigidTransform<double>> reference_;      ///< phase 2's object pose of the last step
+  std::array<Eigen::Index, 2 * arm_joint_count> arm_{};  ///< q indices of the arm angles, right arm first
+  std::vector<Eigen::Index> hand_;                       ///< q indices of the hand angles, left hand first
 };
 
 }  // namespace wbgrasp

@@ -238,13 +238,7 @@ S deepest_in_object(const CollisionShapeTpl<S>& c, std::span<const PosedPrimitiv
       std::visit([&](const auto& prim) { distance(s, RigidTransform<S>::translation(c.p_a), prim, p.X_WP, req, r); },
                  p.shape);
     } else {
-      const Vec3<S> axis = c.p_b - c.p_a;
-      const S len = axis.norm();
-      RigidTransform<S> X;
-      X.p = (c.p_a + c.p_b) / S(2);
-      X.R = len > S(0) ? Mat3<S>(Eigen::Quaternion<S>::FromTwoVectors(Vec3<S>::UnitZ(), axis / len))
-                       : Mat3<S>::Identity();
-      const CapsuleTpl<S> cap{c.radius, len / S(2)};
+      const auto [cap, X] = as_posed_capsule(c);
       std::visit([&](const auto& prim) { distance(cap, X, prim, p.X_WP, req, r); }, p.shape);
     }
     deepest = std::max(deepest, -r.signed_distance);
