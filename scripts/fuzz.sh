@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz: one per file format, ASan and UBSan on) with clang in
-# build/fuzz and runs each for SECONDS (default 15) on a corpus seeded with the shipped files of its
-# format. A crash, a hang (over 10 s on one input) or a sanitizer report stops that target and fails
+# Builds the libFuzzer target (tests/fuzz: one for every file format, ASan and UBSan on) with clang
+# in build/fuzz and runs it for each format for SECONDS (default 15) on a corpus seeded with the
+# shipped files of that format. A crash, a hang (over 10 s on one input) or a sanitizer report stops that target and fails
 # the script; its input is kept in build/fuzz/artifacts/ to become a test case.
 #   scripts/fuzz.sh [SECONDS] [FORMAT...]   FORMAT: object stream sequence robot database labels
 #                                           coefficients urdf (default: all)
@@ -15,7 +15,7 @@ formats=("$@")
 scripts/install-deps.sh --fuzz
 cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWBGRASP_BUILD_FUZZERS=ON \
   -DWBGRASP_BUILD_TESTS=OFF -DWBGRASP_BUILD_EXAMPLES=OFF -DWBGRASP_BUILD_SIMBODY=OFF -DWBGRASP_INSTALL=OFF >/dev/null
-cmake --build build/fuzz -j "${JOBS:-2}" --target "${formats[@]/#/fuzz_}"
+cmake --build build/fuzz -j "${JOBS:-2}" --target fuzz_formats
 
 data=examples/data
 seeds() {
@@ -38,7 +38,7 @@ for f in "${formats[@]}"; do
   mkdir -p "$corpus"
   seeds "$f" | while read -r s; do cp "$s" "$corpus/"; done
   echo "== fuzz_$f: $seconds s"
-  if ! build/fuzz/bin/fuzz_"$f" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
+  if ! WBGRASP_FUZZ_FORMAT="$f" build/fuzz/bin/fuzz_formats -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
     -artifact_prefix=build/fuzz/artifacts/"$f"- -print_final_stats=1 "$corpus" 2>build/fuzz/"$f".log; then
     failed+=("$f")
     tail -40 build/fuzz/"$f".log >&2

@@ -22,6 +22,10 @@ function(wbgrasp_test_module dir)
   target_compile_definitions(${_t} PRIVATE WBGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                            WBGRASP_TOOL="$<TARGET_FILE_DIR:${_t}>/wbgrasp")
   target_compile_options(${_t} PRIVATE -Wall -Wextra)
+  # Unity batches: each test file alone would compile the header-only library's parts it uses
+  # again; batches of four share that work (a file's helpers live in a named namespace or carry
+  # the file's own names, so that batching cannot clash).
+  set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
   doctest_discover_tests(${_t} TEST_PREFIX "${dir}: " ADD_LABELS 1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 

@@ -13,6 +13,8 @@
 #include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 
+namespace adaptation_adapt_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -218,3 +220,5 @@ TEST_CASE("adapt: mirrored_configuration swaps the arms and hands and is its own
   CHECK(robot().hand_angles(Side::right, m) == robot().hand_angles(Side::left, q));
   CHECK(mirrored_configuration(robot(), m) == q);
 }
+
+}  // namespace adaptation_adapt_test

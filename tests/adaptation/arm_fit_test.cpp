@@ -14,6 +14,8 @@
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 
+namespace adaptation_arm_fit_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::humanoid;
 using V = Vec3<double>;
@@ -327,3 +329,5 @@ TEST_CASE("arm fit: float instantiation") {
   MESSAGE("float: awkwardness ", f.awkwardness, " m");
   CHECK(f.awkwardness < 2e-3f);
 }
+
+}  // namespace adaptation_arm_fit_test

@@ -9,6 +9,8 @@
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/io/object_json.hpp"
 
+namespace adaptation_functional_groups_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using V = Vec3<double>;
 
@@ -168,3 +170,5 @@ TEST_CASE("functional groups: the flipped view mirrors the frame and the line") 
   CHECK(m.box.min().x() == doctest::Approx(-g.box.max().x()));
   CHECK(m.centre().isApprox(flip_mirror<double>() * g.centre()));
 }
+
+}  // namespace adaptation_functional_groups_test

@@ -13,6 +13,8 @@
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/geometry/surface_point.hpp"
 
+namespace adaptation_normalized_coordinates_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::Rng;
 
@@ -555,3 +557,5 @@ TEST_CASE("nearest_group: a contact on a left-out primitive goes to the nearest 
   }
   SUBCASE("no groups") { CHECK(nearest_group<double>(std::vector<GroupShape>{}, m, po.X_MO, 1, at(0, 0, 0.09)) == 0); }
 }
+
+}  // namespace adaptation_normalized_coordinates_test

@@ -6,6 +6,8 @@
 
 #include "wbgrasp/adaptation/quality.hpp"
 
+namespace adaptation_quality_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -154,3 +156,5 @@ TEST_CASE_TEMPLATE("learn_coefficients: bitwise the annealing loop it was writte
     CHECK(r.iterations == ref.iterations);
   }
 }
+
+}  // namespace adaptation_quality_test

@@ -13,6 +13,8 @@
 #include "wbgrasp/geometry/random_objects.hpp"
 #include "wbgrasp/io/object_json.hpp"
 
+namespace adaptation_volume_ratios_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -449,3 +451,5 @@ TEST_CASE("volume ratios: float instantiation") {
   CHECK(r.unscaled_template <= 1.0f / float(s.points.size()));
   CHECK(r.scaled_object <= 1.0f / float(s.points.size()));
 }
+
+}  // namespace adaptation_volume_ratios_test

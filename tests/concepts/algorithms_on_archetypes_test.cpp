@@ -11,6 +11,8 @@
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 
+namespace concepts_algorithms_on_archetypes_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -59,3 +61,5 @@ TEST_CASE("adapt_candidates and map_sequence run on the toy robot") {
   const GraspSequence mapped = map_sequence(robot, templ, box, a.best()->match);
   CHECK(mapped.keyframes.size() == templ.keyframes.size());
 }
+
+}  // namespace concepts_algorithms_on_archetypes_test

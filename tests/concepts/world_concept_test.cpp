@@ -6,6 +6,8 @@
 #include "archetypes.hpp"
 #include "wbgrasp/concepts/world.hpp"
 
+namespace concepts_world_concept_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using archetype::Contact;
 using archetype::ToyWorld;
@@ -114,3 +116,5 @@ TEST_CASE("World: code written against the concept runs on a toy world") {
   CHECK(drop(w, 0.1) == doctest::Approx(0.5 * 9.81 * 0.01));
   CHECK(w.contacts().empty());
 }
+
+}  // namespace concepts_world_concept_test

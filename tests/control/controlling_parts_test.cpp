@@ -6,6 +6,8 @@
 
 #include <vector>
 
+namespace control_controlling_parts_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using P = BodyPart;
 
@@ -99,3 +101,5 @@ TEST_CASE("mean_pose: the chordal mean of rotations is a rotation, exact for a s
   CHECK((m->p - Vec3<double>(0.5, 1, 1.5)).norm() < 1e-15);
   CHECK_FALSE(mean_pose({}));
 }
+
+}  // namespace control_controlling_parts_test

@@ -11,6 +11,8 @@
 #include "../robot/humanoid_fixture.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 
+namespace control_keyframe_cost_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::humanoid;
 
@@ -220,3 +222,5 @@ TEST_CASE(
     }
   }
 }
+
+}  // namespace control_keyframe_cost_test

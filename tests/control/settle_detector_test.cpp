@@ -4,6 +4,8 @@
 
 #include <doctest/doctest.h>
 
+namespace control_settle_detector_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -55,3 +57,5 @@ TEST_CASE("SettleDetector: a step disturbs it, and it settles again; q and -q ar
   CHECK(steps > 5);
   CHECK(steps < 100);
 }
+
+}  // namespace control_settle_detector_test

@@ -11,6 +11,8 @@
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/robot/forward_kinematics.hpp"
 
+namespace demonstration_record_demonstration_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -320,3 +322,5 @@ TEST_CASE("record_demonstration: the joint step limit leaves an ordinary replay 
   REQUIRE(a.targets.size() == b.targets.size());
   for (std::size_t k = 0; k < a.targets.size(); ++k) CHECK(a.targets[k] == b.targets[k]);
 }
+
+}  // namespace demonstration_record_demonstration_test

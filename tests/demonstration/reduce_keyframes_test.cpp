@@ -8,6 +8,8 @@
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/demonstration/reduce_keyframes.hpp"
 
+namespace demonstration_reduce_keyframes_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -120,8 +122,8 @@ TEST_CASE("reduce_keyframes: a gain and a loss in the wrong order are not a bump
 
 TEST_CASE("reduce_keyframes: dropping a pair can make its neighbours a pair") {
   // a torso bump inside a momentary loss of the hand: both pairs go
-  const std::vector<PartChange> e{gain(hand, 1.0), loss(hand, 2.0), gain(torso, 2.1), loss(torso, 2.2),
-                                  gain(hand, 2.3), loss(table, 4.0)};
+  const std::vector<PartChange> e{gain(hand, 1.0),  loss(hand, 2.0), gain(torso, 2.1),
+                                  loss(torso, 2.2), gain(hand, 2.3), loss(table, 4.0)};
   Recorder r;
   const auto g = reduce_keyframes(e, ReductionOptions{}, r);
   CHECK(times(e, g) == std::vector<std::vector<double>>{{1.0}, {4.0}});
@@ -157,9 +159,12 @@ TEST_CASE("reduce_keyframes: windows of zero switch the rules off") {
 TEST_CASE("reduce_keyframes: the thesis's sign tucked under the arm (Figure 4.2)") {
   // 4.2: grasp the handle, lift (merged); torso; upper arm; lower arm and the hand lets go
   // (merged); with start and end states: six keyframes
-  const std::vector<PartChange> e{gain(hand, 1.0),       loss(table, 1.6),
-                                  gain(torso, 3.5),      gain(BodyPart::left_upper_arm, 5.0),
-                                  gain(BodyPart::left_lower_arm, 6.5), loss(hand, 7.2)};
+  const std::vector<PartChange> e{gain(hand, 1.0),
+                                  loss(table, 1.6),
+                                  gain(torso, 3.5),
+                                  gain(BodyPart::left_upper_arm, 5.0),
+                                  gain(BodyPart::left_lower_arm, 6.5),
+                                  loss(hand, 7.2)};
   const auto g = reduce_keyframes(e);
   CHECK(times(e, g) == std::vector<std::vector<double>>{{1.0, 1.6}, {3.5}, {5.0}, {6.5, 7.2}});
   CHECK(g.size() + 2 == 6);
@@ -176,10 +181,12 @@ struct NamedEvent {
 static_assert(ContactEventLike<NamedEvent>);
 
 TEST_CASE("reduce_keyframes: any event type with a time, a direction and a comparable part") {
-  const std::vector<NamedEvent> e{{1.0F, true, "hand"}, {1.2F, true, "elbow"}, {1.3F, false, "elbow"},
-                                  {3.0F, false, "table"}};
+  const std::vector<NamedEvent> e{
+      {1.0F, true, "hand"}, {1.2F, true, "elbow"}, {1.3F, false, "elbow"}, {3.0F, false, "table"}};
   const auto g = reduce_keyframes(e);
   REQUIRE(g.size() == 2);
   CHECK(g[0].events == std::vector<std::size_t>{0});
   CHECK(g[1].events == std::vector<std::size_t>{3});
 }
+
+}  // namespace demonstration_reduce_keyframes_test

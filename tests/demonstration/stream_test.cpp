@@ -6,6 +6,8 @@
 
 #include "wbgrasp/demonstration/stream.hpp"
 
+namespace demonstration_stream_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -60,3 +62,5 @@ TEST_CASE("targets_at: hand switches hold their last value") {
   CHECK(after == HandCommand{Preshape::c_shape, true, GraspForce::low});
   CHECK(targets_at(s, Side::left, 2.5).hand == HandCommand{Preshape::flat, false, GraspForce::high});
 }
+
+}  // namespace demonstration_stream_test

@@ -8,6 +8,8 @@
 #include "geometry_oracles.hpp"
 #include "wbgrasp/geometry/mass_properties.hpp"
 
+namespace geometry_interior_samples_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::Rng;
 
@@ -110,3 +112,5 @@ TEST_CASE("interior_samples: the grid is deterministic and symmetric about the b
   }
   CHECK(sum.norm() < 1e-12);
 }
+
+}  // namespace geometry_interior_samples_test

@@ -5,6 +5,8 @@
 
 #include "wbgrasp/geometry.hpp"
 
+namespace geometry_mass_properties_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using V = Vec3<double>;
 
@@ -76,3 +78,5 @@ TEST_CASE("mass_properties: the world inertia diagonal after placement follows t
   CHECK(d.y() == doctest::Approx(d.z()));
   CHECK(d.y() > 10 * d.x());
 }
+
+}  // namespace geometry_mass_properties_test

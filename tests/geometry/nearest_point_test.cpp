@@ -6,6 +6,8 @@
 
 #include "geometry_oracles.hpp"
 
+namespace geometry_nearest_point_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::Rng;
 
@@ -204,3 +206,5 @@ TEST_CASE("nearest_point: object of two stacked equal boxes treats the shared fa
   CHECK(r.signed_distance == doctest::Approx(-0.08));
   CHECK(r.normal.isApprox(Vec3<double>::UnitY()));
 }
+
+}  // namespace geometry_nearest_point_test

@@ -5,6 +5,8 @@
 
 #include "wbgrasp/geometry.hpp"
 
+namespace geometry_object_frame_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using V = Vec3<double>;
 
@@ -115,3 +117,5 @@ TEST_CASE("object_frame: always a right-handed orthonormal frame") {
     CHECK(R.determinant() == doctest::Approx(1.0));
   }
 }
+
+}  // namespace geometry_object_frame_test

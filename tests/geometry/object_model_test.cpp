@@ -2,6 +2,8 @@
 
 #include "wbgrasp/geometry.hpp"
 
+namespace geometry_object_model_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 TEST_CASE("object_model: primitives stack touching along model z") {
@@ -12,3 +14,5 @@ TEST_CASE("object_model: primitives stack touching along model z") {
   CHECK(z[1] == doctest::Approx(0.08));
   CHECK(z[2] == doctest::Approx(0.08 + 0.06 + 0.125));
 }
+
+}  // namespace geometry_object_model_test

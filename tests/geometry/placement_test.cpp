@@ -5,6 +5,8 @@
 
 #include "wbgrasp/geometry.hpp"
 
+namespace geometry_placement_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using V = Vec3<double>;
 
@@ -81,3 +83,5 @@ TEST_CASE("rotation_from_rpy: roll, pitch, yaw about fixed x, y, z, and back") {
     CHECK(rotation_from_rpy(rpy_from_rotation(R)).isApprox(R, 1e-9));
   }
 }
+
+}  // namespace geometry_placement_test

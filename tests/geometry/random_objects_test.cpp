@@ -9,6 +9,8 @@
 #include "wbgrasp/geometry.hpp"
 #include "wbgrasp/geometry/random_objects.hpp"
 
+namespace geometry_random_objects_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using V = Vec3<double>;
 
@@ -334,3 +336,5 @@ TEST_CASE("rests_stably, footprint_range: points, lines and thin margins are uns
   CHECK_FALSE(footprint_range({-0.6, -0.1}, {0.55, 0.1}, t, 0.02).empty());  // 1.15 m: fits
   CHECK(footprint_range({-0.1, -0.4}, {0.1, 0.39}, t, 0.02).empty());        // 0.79 m deep: too deep with 2 cm margins
 }
+
+}  // namespace geometry_random_objects_test

@@ -9,6 +9,8 @@
 #include "wbgrasp/geometry/random_objects.hpp"
 #include "wbgrasp/geometry/resting_pose.hpp"
 
+namespace geometry_resting_pose_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::contact_points;
 using wbgrasp::test::inside_support;
@@ -213,3 +215,5 @@ TEST_CASE("rest_on_table: random objects come to rest with the lowest point on t
   }
   CHECK(tipped > 10);  // about 3 in 10 tip
 }
+
+}  // namespace geometry_resting_pose_test

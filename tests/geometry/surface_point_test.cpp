@@ -4,6 +4,8 @@
 
 #include "geometry_oracles.hpp"
 
+namespace geometry_surface_point_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::Rng;
 
@@ -103,3 +105,5 @@ TEST_CASE_TEMPLATE("surface_point_in_direction: float and double give the same p
   const CapsuleTpl<S> k{S(0.05), S(0.1)};
   CHECK(double(surface_distance_in_direction(k, Vec3<S>::UnitZ())) == doctest::Approx(0.15).epsilon(1e-6));
 }
+
+}  // namespace geometry_surface_point_test

@@ -18,6 +18,8 @@
 #include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/io/stream_json.hpp"
 
+namespace io_format_bounds_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -283,3 +285,5 @@ TEST_CASE("format bounds: a stream reads and writes back to the same text (palm 
   changed.samples[0].arm[index_of(Side::right)].palm_orientation = Mat3<double>::Identity();
   CHECK(io::format_stream(changed).find("\"palm_rpy_deg\": [0, 0, 0]") != std::string::npos);
 }
+
+}  // namespace io_format_bounds_test

@@ -11,6 +11,8 @@
 #include "wbgrasp/geometry/random_objects.hpp"
 #include "wbgrasp/io/object_json.hpp"
 
+namespace io_object_json_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -430,3 +432,5 @@ TEST_CASE("Result: asking for what is not there throws BadResultAccess") {
   CHECK_THROWS_AS((void)s.error(), io::BadResultAccess);
   CHECK_THROWS_AS(io::Result<void>(io::Error{"x"}).value(), io::BadResultAccess);
 }
+
+}  // namespace io_object_json_test

@@ -9,6 +9,8 @@
 #include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/io/stream_json.hpp"
 
+namespace io_stream_json_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -261,3 +263,5 @@ TEST_CASE("read_sequence: the provenance reads back, is optional, and refuses un
   CHECK(error("\"tool\":", "\"tol\":").find("seq.json: provenance.tol: unknown key for the provenance") == 0);
   CHECK(error("\"jar.json\"", "7") == "seq.json: provenance.object: must be a string, got 7");
 }
+
+}  // namespace io_stream_json_test

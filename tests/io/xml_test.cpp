@@ -5,6 +5,8 @@
 #include <random>
 #include <string>
 
+namespace io_xml_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -140,3 +142,5 @@ TEST_CASE("xml_escape: the reserved characters round-trip through an attribute")
   REQUIRE(r.ok());
   CHECK(r.value().attribute("v")->value == v);
 }
+
+}  // namespace io_xml_test

@@ -11,6 +11,8 @@
 #include "checked_cost.hpp"
 #include "wbgrasp/optimization/nlopt_minimizer.hpp"
 
+namespace optimization_nlopt_minimizer_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::box;
 using wbgrasp::test::checked;
@@ -304,3 +306,5 @@ TEST_CASE("NloptMinimizer: nelder_mead stops on a tied simplex unless ftol is of
   const MinimizationResult r = NloptMinimizer(s).minimize(f, b, x0);
   CHECK(r.x[0] == doctest::Approx(0.5).epsilon(1e-6));
 }
+
+}  // namespace optimization_nlopt_minimizer_test

@@ -12,6 +12,8 @@
 #include "wbgrasp/optimization/nlopt_minimizer.hpp"
 #include "wbgrasp/optimization/simulated_annealing.hpp"
 
+namespace optimization_simulated_annealing_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::box;
 using wbgrasp::test::checked;
@@ -149,3 +151,5 @@ TEST_CASE("reflect_into: mirror images at the bounds, as often as needed") {
   CHECK(detail::reflect_into(-3, -1, std::numeric_limits<double>::infinity(), 9) == 1);
   CHECK(detail::reflect_into(std::numeric_limits<double>::quiet_NaN(), 0, 1, 0.5) == 0.5);
 }
+
+}  // namespace optimization_simulated_annealing_test

@@ -7,6 +7,8 @@
 
 #include "humanoid_fixture.hpp"
 
+namespace robot_forward_kinematics_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::humanoid_as;
 using wbgrasp::test::random_configuration;
@@ -201,3 +203,5 @@ TEST_CASE("forward_kinematics: a configuration of the wrong size is a programmin
   RobotDataTpl<double> d(m);
   CHECK_THROWS_AS(forward_kinematics(m, d, VectorX<double>(VectorX<double>::Zero(3))), std::invalid_argument);
 }
+
+}  // namespace robot_forward_kinematics_test

@@ -6,6 +6,8 @@
 
 #include "humanoid_fixture.hpp"
 
+namespace robot_inverse_kinematics_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::humanoid;
 using wbgrasp::test::random_configuration;
@@ -141,3 +143,5 @@ TEST_CASE("solve_arm_ik: works in float") {
   const auto res = solve_arm_ik(m, d, m.neutral_configuration(), req);
   CHECK(res.reached());
 }
+
+}  // namespace robot_inverse_kinematics_test

@@ -9,6 +9,8 @@
 
 #include "humanoid_fixture.hpp"
 
+namespace robot_robot_json_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -96,3 +98,5 @@ TEST_CASE("read_robot: errors name the file, the JSON path and the bad value") {
                           "\"origin\": {\"xyz\": [0, 0, 0.12], \"rpy_deg\": [0, 0, 0]}},\n",
                           "")) == "humanoid.json: links[1]: no joint has this link as its child, got \"head\"");
 }
+
+}  // namespace robot_robot_json_test

@@ -10,6 +10,8 @@
 #include "humanoid_fixture.hpp"
 #include "wbgrasp/robot/body_part.hpp"
 
+namespace robot_robot_model_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using wbgrasp::test::humanoid;
 
@@ -148,3 +150,5 @@ TEST_CASE("RobotModel: a broken description is refused with the place it breaks"
   d.hands[0].preshapes[1].closed[6] = 3.0;
   CHECK(check_robot_description(d).find("hands.left.preshapes.l.closed[6]: must be within the limits") == 0);
 }
+
+}  // namespace robot_robot_model_test

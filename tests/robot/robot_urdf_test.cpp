@@ -14,6 +14,8 @@
 #include "humanoid_fixture.hpp"
 #include "wbgrasp/robot/forward_kinematics.hpp"
 
+namespace robot_robot_urdf_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -334,3 +336,5 @@ TEST_CASE("read_robot_urdf: bad URDF gets one line naming the file, the line, th
     CHECK((m == "(parsed)" || m.rfind("humanoid.", 0) == 0));
   }
 }
+
+}  // namespace robot_robot_urdf_test

@@ -10,6 +10,8 @@
 
 #include "wbgrasp/io/database_json.hpp"
 
+namespace selection_database_json_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -211,3 +213,5 @@ TEST_CASE("database file: writing refuses a bad manifest and leaves nothing behi
   CHECK(io::read_database_manifest(s.path / "db.json").value() == m);
   CHECK(!io::write_database_manifest(s.path / "no" / "db.json", m).ok());
 }
+
+}  // namespace selection_database_json_test

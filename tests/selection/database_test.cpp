@@ -15,6 +15,8 @@
 #include "wbgrasp/io/database_json.hpp"
 #include "wbgrasp/selection/database.hpp"
 
+namespace selection_database_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
@@ -318,3 +320,5 @@ TEST_CASE("TemplateDatabase: an empty database ranks nothing, without failing") 
   CHECK(r.entries.empty());
   CHECK(!r.selected());
 }
+
+}  // namespace selection_database_test

@@ -9,6 +9,8 @@
 
 #include "wbgrasp/selection/features.hpp"
 
+namespace selection_features_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -196,3 +198,5 @@ TEST_CASE("feature vectors: the range concept takes other element types") {
   CHECK(sc.mean[0] == 2);
   CHECK(sc.deviation[0] == 1);
 }
+
+}  // namespace selection_features_test

@@ -9,6 +9,8 @@
 
 #include "wbgrasp/selection/nearest_features.hpp"
 
+namespace selection_nearest_features_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -136,3 +138,5 @@ TEST_CASE("rank_labels: every label once at its nearest vector, the same from th
   CHECK(forest.rank(nan).empty());
   CHECK(LabelledFeatureIndexTpl<double>().rank(FeatureVector::Zero()).empty());
 }
+
+}  // namespace selection_nearest_features_test

@@ -12,6 +12,8 @@
 #include "wbgrasp/optimization/nlopt_minimizer.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
+namespace simbody_grasp_controller_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -59,3 +61,5 @@ TEST_CASE("GraspController: the palm-top template's keyframes, driven on its own
   CHECK(std::ranges::find(touching, BodyPart::right_hand) != touching.end());
   CHECK(std::ranges::find(touching, BodyPart::table) == touching.end());
 }
+
+}  // namespace simbody_grasp_controller_test

@@ -13,6 +13,8 @@
 #include "test_links.hpp"
 #include "wbgrasp/simbody/simulation.hpp"
 
+namespace simbody_grasp_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace bridge = wbgrasp::simbody::bridge;
 using V = Eigen::Vector3d;
@@ -290,3 +292,5 @@ TEST_CASE("World contact events: a falling ball gains the table when it lands an
   CHECK(lost[0].time >= 0.5);  // seen at the first sample after the switch
   CHECK(lost[0].time < 0.51);
 }
+
+}  // namespace simbody_grasp_test

@@ -18,6 +18,8 @@
 #include "wbgrasp/robot/forward_kinematics.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
+namespace simbody_humanoid_arms_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -248,3 +250,5 @@ TEST_CASE(
   CHECK(heavy.table_end);
   CHECK(heavy.z_end < 0.03 + 1e-3);  // resting on the table (half height 3 cm)
 }
+
+}  // namespace simbody_humanoid_arms_test

@@ -11,6 +11,8 @@
 #include "../robot/humanoid_fixture.hpp"
 #include "scenario_palm_grasp.hpp"
 
+namespace simbody_humanoid_palm_grasp_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -95,3 +97,5 @@ TEST_CASE(
                                          << lift.wall_seconds << " s), holding " << hold.real_time_factor() << " ("
                                          << hold.wall_seconds << " s); whole test " << wall << " s wall");
 }
+
+}  // namespace simbody_humanoid_palm_grasp_test

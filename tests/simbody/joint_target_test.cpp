@@ -8,6 +8,8 @@
 
 #include "../../adapters/simbody/src/backend/control.hpp"
 
+namespace simbody_joint_target_test {  // each test file's own: unity batches
+
 using wbgrasp::simbody::bridge::detail::JointTarget;
 
 namespace {
@@ -67,3 +69,5 @@ TEST_CASE("JointTarget: a ramp runs at its speed from where the target is and st
   CHECK(x.kind == JointTarget::Kind::ramp);
   CHECK(x.slope(4.56) == doctest::Approx(-2.0));
 }
+
+}  // namespace simbody_joint_target_test

@@ -4,6 +4,8 @@
 #include "wbgrasp/geometry.hpp"
 #include "wbgrasp/simbody/object_body.hpp"
 
+namespace simbody_object_body_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 using V = Vec3<double>;
 
@@ -37,3 +39,5 @@ TEST_CASE("fly_free: Simbody's angular momentum of a spinning object is the core
 }
 
 TEST_CASE("simbody_version: the adapter links Simbody 3.7") { CHECK(simbody::simbody_version() == "3.7"); }
+
+}  // namespace simbody_object_body_test

@@ -7,6 +7,8 @@
 #include "wbgrasp/robot/forward_kinematics.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
+namespace simbody_robot_world_facade_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -114,3 +116,5 @@ TEST_CASE("RobotWorld: a hand contact's point on the part is in the body part's 
   }
   CHECK(seen == 1);
 }
+
+}  // namespace simbody_robot_world_facade_test

@@ -15,6 +15,8 @@
 #include "wbgrasp/simbody/robot_world.hpp"
 #include "wbgrasp/simbody/simulation.hpp"
 
+namespace simbody_robot_world_snapshot_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace bridge = wbgrasp::simbody::bridge;
 using V = Eigen::Vector3d;
@@ -275,3 +277,5 @@ TEST_CASE(
   CHECK(loaded.maxCoeff() > 1e-3);  // the arms carry their weight
   MESSAGE("humanoid at rest under gravity: largest servo saturation " << loaded.maxCoeff());
 }
+
+}  // namespace simbody_robot_world_snapshot_test

@@ -9,6 +9,8 @@
 #include "wbgrasp/robot/forward_kinematics.hpp"
 #include "wbgrasp/simbody/make_world.hpp"
 
+namespace simbody_robot_world_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -53,3 +55,5 @@ TEST_CASE("make_world: the object body's frame is the object frame of 3.4.2") {
   CHECK((X_WO.p - box.com_W()).norm() < 1e-12);
   CHECK((X_WO.R - box.X_WO().R).norm() < 1e-12);
 }
+
+}  // namespace simbody_robot_world_test

@@ -12,6 +12,8 @@
 #include "test_links.hpp"
 #include "wbgrasp/simbody/simulation.hpp"
 
+namespace simbody_servo_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace bridge = wbgrasp::simbody::bridge;
 using V = Eigen::Vector3d;
@@ -245,3 +247,5 @@ TEST_CASE("World: a simulation that cannot go on throws SimulationFailure with i
   }
   CHECK(failed);
 }
+
+}  // namespace simbody_servo_test

@@ -11,6 +11,8 @@
 #include "test_links.hpp"
 #include "wbgrasp/simbody/simulation.hpp"
 
+namespace simbody_world_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 namespace bridge = wbgrasp::simbody::bridge;
 using V = Eigen::Vector3d;
@@ -367,3 +369,5 @@ TEST_CASE("World: the mesh reference and the analytic contact rest objects at th
     CHECK(std::abs(z[0] - z[1]) < 2e-4);
   }
 }
+
+}  // namespace simbody_world_test

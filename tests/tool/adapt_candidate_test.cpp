@@ -11,6 +11,8 @@
 #include "tool_runner.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 
+namespace tool_adapt_candidate_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -127,3 +129,5 @@ TEST_CASE("adapt --candidate: not a whole number from 1 to the candidates' count
   }
   CHECK(entries(t.path).empty());
 }
+
+}  // namespace tool_adapt_candidate_test

@@ -16,6 +16,8 @@
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/io/object_json.hpp"
 
+namespace tool_adapt_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -378,3 +380,5 @@ TEST_CASE("learn --leave-one-out: each object ranked by coefficients learned on 
                    "for 34 of 35, optimal for 29") != std::string::npos);
   CHECK(r.out.find("unacceptable best when left out: serving-tray\n") != std::string::npos);
 }
+
+}  // namespace tool_adapt_test

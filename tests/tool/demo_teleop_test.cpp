@@ -10,6 +10,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_demo_teleop_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -98,3 +100,5 @@ TEST_CASE("demo teleop: --help lists the keys") {
     CHECK(r.out.find(k) != std::string::npos);
   }
 }
+
+}  // namespace tool_demo_teleop_test

@@ -13,6 +13,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_demo_templates_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -170,3 +172,5 @@ TEST_CASE("demo templates: a deliberate bump and a momentary loss record the sam
     CHECK(a == b);
   }
 }
+
+}  // namespace tool_demo_templates_test

@@ -5,6 +5,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_demo_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -108,3 +110,5 @@ TEST_CASE("demo record: a hand that never grasps leaves the jar on the table and
   CHECK(text.code == 0);
   CHECK(text.out.find("2 keyframes (1 besides the start)") != std::string::npos);
 }
+
+}  // namespace tool_demo_test

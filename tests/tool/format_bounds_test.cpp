@@ -11,6 +11,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_format_bounds_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -211,3 +213,5 @@ TEST_CASE("format bounds: adapt and learn refuse a database whose keyframes are 
     CHECK(r.out.empty());
   }
 }
+
+}  // namespace tool_format_bounds_test

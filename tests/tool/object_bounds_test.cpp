@@ -11,6 +11,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_object_bounds_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -110,3 +112,5 @@ TEST_CASE("object bounds: every command gives each object at and past a bound th
     }
   }
 }
+
+}  // namespace tool_object_bounds_test

@@ -15,6 +15,8 @@
 #include "tool_runner.hpp"
 #include "wbgrasp/io/object_json.hpp"
 
+namespace tool_object_sets_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -113,3 +115,5 @@ TEST_CASE("object sets: every example and training object settles on the table w
   MESSAGE("settled " << settled << " of 35");
   CHECK(settled == 35);
 }
+
+}  // namespace tool_object_sets_test

@@ -10,6 +10,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_robot_urdf_tool_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -153,3 +155,5 @@ TEST_CASE("--robot: a bad URDF or sidecar is one line naming the file, the eleme
   CHECK(r.err == "wbgrasp: " + (t.path / "ok.sidecar.json").string() +
                      ": floor_z: must be < 0 (below the table top), got 0.65\n");
 }
+
+}  // namespace tool_robot_urdf_tool_test

@@ -12,6 +12,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_robustness_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 TEST_CASE("robustness: 1000 random objects through object info and select and adapt with no internal error or hang" *
@@ -53,3 +55,5 @@ TEST_CASE("robustness: 1000 random objects through object info and select and ad
   CHECK(outcomes["select"][0] == 1000);
   CHECK(outcomes["adapt"][0] == 1000);
 }
+
+}  // namespace tool_robustness_test

@@ -8,6 +8,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_select_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 namespace {
@@ -132,3 +134,5 @@ TEST_CASE("select: works on random objects (wbgrasp object random)") {
     CHECK(j.at("selected_template").get<int>() <= 7);
   }
 }
+
+}  // namespace tool_select_test

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+namespace tool_tool_test {  // each test file's own: unity batches
+
 namespace fs = std::filesystem;
 
 using namespace wbgrasp::test;
@@ -315,3 +317,5 @@ TEST_CASE("object random: no partial files when writing fails") {
     CHECK(info.code == 0);
   }
 }
+
+}  // namespace tool_tool_test

@@ -10,6 +10,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_world_settle_random_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 TEST_CASE("world settle: the 100 random objects of seed 1 are all placed and all settle" *
@@ -57,3 +59,5 @@ TEST_CASE("world settle: the 100 random objects of seed 1 are all placed and all
   CHECK(codes[1] == 0);
   CHECK(codes[2] == 0);
 }
+
+}  // namespace tool_world_settle_random_test

@@ -7,6 +7,8 @@
 
 #include "tool_runner.hpp"
 
+namespace tool_world_settle_test {  // each test file's own: unity batches
+
 using namespace wbgrasp::test;
 
 TEST_CASE("world settle: a small box on the table settles, as text and as JSON") {
@@ -88,3 +90,5 @@ TEST_CASE("world settle: objects that cannot be placed exit 2 with one line nami
   CHECK(r.out.empty());
   CHECK(r.err.find("--contact") != std::string::npos);
 }
+
+}  // namespace tool_world_settle_test
