@@ -1,7 +1,7 @@
 // wbgrasp adjust: keyframe adjustment (thesis ch. 7) of a mapped grasp sequence.
 //
 //   wbgrasp adjust SEQUENCE.json --object OBJECT.json [--out ADJUSTED.json] [--json]
-//                  [--robot R.json|R.urdf] [--robot-sidecar FILE]
+//                  [--trace TRACE.jsonl] [--robot R.json|R.urdf] [--robot-sidecar FILE]
 //
 // SEQUENCE.json is a mapped sequence (`adapt --out`); OBJECT.json the object it was mapped onto.
 // Every keyframe is minimised (7.1), set up in the simulator and made to touch (7.2), and held
@@ -11,8 +11,10 @@
 // each method's final cost and the winner, the verdict and reason, wall and simulated seconds.
 // --out writes the adjusted sequence (a grasp-sequence file with each contact's desired distance,
 // each keyframe's controlling parts and table flag, the report in its provenance), atomically, and
-// only when every keyframe is feasible. Exit 0 feasible, 1 infeasible (the reason on stderr too),
-// 2 bad input.
+// only when every keyframe is feasible. --trace writes one JSON line per control step (keyframe,
+// stage, iteration, time, object position, touching and controlling parts, both phases' costs and
+// object poses, the most saturated arm joint), atomically, feasible or not. Exit 0 feasible, 1 infeasible (the reason
+// on stderr too), 2 bad input.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -25,6 +27,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "wbgrasp/adjustment/adjust_keyframes.hpp"
+#include "wbgrasp/io/atomic_write.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
@@ -40,6 +43,7 @@ struct AdjustCommandOptions {
   std::string object;
   std::string robot, robot_sidecar;
   std::string out;
+  std::string trace;
   bool json = false;
 };
 
@@ -87,6 +91,32 @@ Json keyframe_json(const KeyframeAdjustment& a) {
               {"wall_seconds", a.wall_seconds}};
 }
 
+/// One control step as a line of the trace file.
+std::string trace_line(const RobotModel& robot, const AdjustTraceStep& t) {
+  const ControlStep& c = t.step;
+  Eigen::Index worst = -1;
+  for (Side sd : both_sides)
+    for (Eigen::Index i : robot.arm_q_indices(sd))
+      if (worst < 0 || c.saturation[i] > c.saturation[worst]) worst = i;
+  const Eigen::Quaterniond q(c.X_WO.R);
+  Json j{{"keyframe", t.keyframe},
+         {"stage", t.stage},
+         {"iteration", t.iteration},
+         {"time", c.time},
+         {"object_position", json_vec(c.X_WO.p)},
+         {"object_quaternion", Json::array({q.w(), q.x(), q.y(), q.z()})},
+         {"target_position", json_vec(c.X_WO_target.p)},
+         {"step_position", json_vec(c.X_WO_step.p)},
+         {"touching", parts_json(c.touching)},
+         {"controlling", parts_json(c.controlling)},
+         {"phase1_cost", c.phase1_cost},
+         {"phase2_cost", c.phase2_cost},
+         {"evaluations", c.evaluations}};
+  if (worst >= 0)
+    j["max_saturation"] = {{"joint", robot.link(robot.joint_of_q(worst)).name}, {"value", c.saturation[worst]}};
+  return j.dump() + "\n";
+}
+
 std::string keyframe_line(std::size_t i, const KeyframeAdjustment& a) {
   std::string parts;
   for (BodyPart p : a.made) parts += (parts.empty() ? "" : ",") + std::string(name_of(p));
@@ -114,18 +144,32 @@ int run_adjust(const AdjustCommandOptions& opt) {
   const std::optional<ObjectModel> m = read_or_report(io::read_object(opt.object));
   if (!m) return exit_bad_input;
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
+  if (!opt.trace.empty() && !output_directory_or_report(opt.trace)) return exit_bad_input;
   const PlacedObject placed = place_on_table(*m);
   if (!placeable_or_report(*robot, seq->keyframes.front().q, placed, opt.object)) return exit_bad_input;
 
   const auto t0 = std::chrono::steady_clock::now();
   SequenceAdjustment a;
+  std::string trace;
+  AdjustOptions adjust;
+  if (!opt.trace.empty()) adjust.trace = [&](const AdjustTraceStep& t) { trace += trace_line(*robot, t); };
+  auto write_trace = [&] {
+    if (opt.trace.empty()) return true;
+    if (auto w = io::write_file_atomically(opt.trace, trace); !w) {
+      report(w.error().message);
+      return false;
+    }
+    return true;
+  };
   try {
     simbody::RobotWorld world(*robot, placed);
-    a = adjust_sequence(world, *robot, placed, *seq);
+    a = adjust_sequence(world, *robot, placed, *seq, adjust);
   } catch (const simbody::SimulationFailure& e) {
     report(opt.sequence + ": the simulation failed at " + num(e.time()) + " s: " + e.why());
+    write_trace();
     return exit_failed;
   }
+  if (!write_trace()) return exit_failed;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::string lines;
@@ -187,6 +231,7 @@ void add_adjust_command(CLI::App& app, std::function<int()>& action) {
       ->type_name("OBJECT.json");
   cmd->add_option("--out", opt->out, "Write the adjusted sequence here (only when feasible)")
       ->type_name("ADJUSTED.json");
+  cmd->add_option("--trace", opt->trace, "Write every control step as a line of JSON here")->type_name("TRACE.jsonl");
   cmd->add_flag("--json", opt->json, "Print the report as JSON");
   add_robot_options(cmd, opt->robot, opt->robot_sidecar);
   cmd->callback([opt, &action] { action = [opt] { return run_adjust(*opt); }; });

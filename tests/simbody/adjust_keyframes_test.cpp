@@ -9,6 +9,8 @@
 #include "wbgrasp/io/sequence_json.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
+namespace simbody_adjust_keyframes_test {  // each test file's own: unity batches
+
 using namespace wbgrasp;
 
 namespace {
@@ -43,9 +45,9 @@ TEST_CASE("adjust_sequence: the palm-top template on its own jar is feasible wit
   CHECK(a.sequence.keyframes.size() == 3);
 }
 
-// The first done-when of issue 14, not met yet (templates 3 and 5 pass): may_fail keeps `make
-// test-all` green while it is open; its messages say where each template stops. Remove may_fail
-// when it passes.
+// The first done-when of issue 14, not met yet (templates 2-5 pass; 1, 6 and 7 stop at a keyframe
+// whose drive does not settle or whose object stays on the table): may_fail keeps `make test-all`
+// green while it is open; its messages say where each template stops. Remove may_fail when it passes.
 TEST_CASE("adjust_sequence: every template on its own object is feasible with the thesis's keyframe counts" *
           doctest::test_suite("slow") * doctest::may_fail()) {
   const std::vector<std::pair<std::string, std::size_t>> expected{
@@ -57,3 +59,5 @@ TEST_CASE("adjust_sequence: every template on its own object is feasible with th
     CHECK_MESSAGE(a.sequence.keyframes.size() == count + 1, name);
   }
 }
+
+}  // namespace simbody_adjust_keyframes_test

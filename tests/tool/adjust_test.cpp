@@ -3,11 +3,16 @@
 // exits 2 with one line naming the file and writes nothing.
 #include <doctest/doctest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "tool_runner.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
+
+namespace tool_adjust_test {  // each test file's own: unity batches
 
 using namespace wbgrasp::test;
 
@@ -21,7 +26,9 @@ TEST_CASE("adjust: the palm-top template on its jar is feasible and its file rea
           doctest::test_suite("physics-long")) {
   TempDir t;
   const fs::path out = t.path / "adjusted.json";
-  const Run r = run(t.path, {"adjust", palm_top, "--object", jar, "--out", out.string(), "--json"});
+  const fs::path trace = t.path / "trace.jsonl";
+  const Run r =
+      run(t.path, {"adjust", palm_top, "--object", jar, "--out", out.string(), "--json", "--trace", trace.string()});
   CAPTURE(r.err);
   REQUIRE(r.code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -41,6 +48,28 @@ TEST_CASE("adjust: the palm-top template on its jar is feasible and its file rea
   CHECK_FALSE(s.value().provenance->report.empty());
   const Run show = run(t.path, {"demo", "show", out.string()});
   CHECK(show.code == 0);
+
+  // the trace: a line per control step, both keyframes, the first drive and the hold of each, the
+  // end keyframe's last hold step with the jar off the table in the right hand
+  std::ifstream in(trace);
+  std::string line;
+  std::set<std::pair<int, std::string>> stages;
+  nlohmann::json last;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    last = nlohmann::json::parse(line);
+    stages.insert({last["keyframe"].get<int>(), last["stage"].get<std::string>()});
+    ++lines;
+  }
+  CHECK(lines > 100);
+  CHECK(stages.count({1, "drive"}) == 1);
+  CHECK(stages.count({1, "hold"}) == 1);
+  CHECK(stages.count({2, "drive"}) == 1);
+  CHECK(stages.count({2, "hold"}) == 1);
+  CHECK(last["keyframe"] == 2);
+  CHECK(last["touching"] == nlohmann::json::array({"right_hand"}));
+  CHECK(last["object_position"][2].get<double>() > 0.05);
+  CHECK(last["max_saturation"]["value"].get<double>() < 1.0);
 }
 
 TEST_CASE("adjust: a missing object file exits 2 with its name and writes nothing") {
@@ -52,3 +81,5 @@ TEST_CASE("adjust: a missing object file exits 2 with its name and writes nothin
   CHECK(r.err.find("no-such-object.json") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
+
+}  // namespace tool_adjust_test

@@ -8,9 +8,12 @@
 //      hands at their preshape's open angles) gives the initial guess; then the full cost, measured
 //      from that guess, by three methods from it (NLopt's SLSQP on finite differences, NLopt's
 //      Nelder-Mead, our simulated annealer); the lowest value wins. The first keyframe with a robot
-//      part touching keeps the object at its real resting pose (it has not moved yet).
+//      part touching keeps the object at its real resting pose (it has not moved yet), its contacts
+//      moved onto the object there when the recording's object had moved already
+//      (detail::reanchor_contacts, AdjustOptions::reanchor_distance).
 //   2. making contact (7.2): the world reset there without gravity (ours: with gravity while the
-//      keyframe wants the object on the table, whose friction then holds it), the hands commanded, the grasp
+//      keyframe wants the object on the table, whose friction then holds it, and when it starts from
+//      the previous keyframe's held grasp, see adjust_sequence), the hands commanded, the grasp
 //      controller (7.4) driving to the keyframe until the scene settles; then the loop of 7.2.2: the
 //      desired contacts that are not made (a part of the keyframe's contacts, the table included,
 //      not touching the object) have their desired distance deepened by contact_deepen, the
@@ -61,6 +64,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -73,6 +77,7 @@
 #include "wbgrasp/control/grasp_controller.hpp"
 #include "wbgrasp/control/keyframe_cost.hpp"
 #include "wbgrasp/demonstration/keyframe.hpp"
+#include "wbgrasp/geometry/nearest_point.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/optimization/nlopt_minimizer.hpp"
 #include "wbgrasp/optimization/simulated_annealing.hpp"
@@ -204,12 +209,20 @@ struct GravityLoad {
   return tau;
 }
 
+/// One control step of an adjustment, for a trace (AdjustOptions::trace).
+struct AdjustTraceStep {
+  int keyframe = 0;        ///< index in the sequence (the start is 0); 0 when adjust_keyframe runs alone
+  std::string_view stage;  ///< "drive" (7.2's first drive), "contact" (7.2.2's drives), "hold" (7.3)
+  int iteration = 0;       ///< the loop's iteration (0 for the first drive)
+  const ControlStep& step;
+};
+
 /// Settings of keyframe adjustment (ours; the thesis gives none).
 struct AdjustOptions {
   KeyframeMinimizationOptions minimization{};
   GraspControllerOptions controller{};
   NloptSettings controller_optimizer{NloptAlgorithm::lbfgs, 300, 1e-6, 1e-10, 0, 0.1, FiniteDifference::forward};
-  double settle_timeout = 5.0;                             ///< s of simulated time a drive may take to settle
+  double settle_timeout = 8.0;                             ///< s of simulated time a drive may take to settle
   int contact_iterations = 4;                              ///< 7.2.2's loop
   double contact_deepen = 0.002;                           ///< m per iteration
   int hold_iterations = 3;                                 ///< 7.3's loop
@@ -221,7 +234,15 @@ struct AdjustOptions {
   double too_heavy_saturation = 0.98;     ///< servo saturation that reads as "at its effort"
   double unreachable_distance = 0.03;     ///< m
   double unresolved_depth = 0.005;        ///< m beyond a collision's allowance
-  GraspForce force = GraspForce::low;     ///< the hands' level at the start of the hold (raised on slip)
+  /// The first keyframe with contact has its contacts moved onto the object at rest
+  /// (detail::reanchor_contacts) when its recorded object pose is farther than this from the
+  /// resting pose (below, the recording's own contacts stand: over-shoulder's club had moved 30 mm
+  /// and turned 93 degrees, under-arm's sign 83 mm and 49 degrees, palm-side's bottle 12 mm and 7
+  /// degrees; the others under 8 mm and 2 degrees)
+  double reanchor_distance = 0.01;                        ///< m
+  double reanchor_rotation = 5 * std::numbers::pi / 180;  ///< rad
+  GraspForce force = GraspForce::low;                 ///< the hands' level at the start of the hold (raised on slip)
+  std::function<void(const AdjustTraceStep&)> trace;  ///< called every control step when set
 };
 
 /// What adjusting one keyframe did.
@@ -294,6 +315,27 @@ inline std::vector<KeyframeContact> sampled_contacts(const DemoSample& s) {
   return out;
 }
 
+/// Moves the contacts of k, recorded with the object at X_from, onto the object at X_to: each
+/// contact's object point goes to the surface point of the object at X_to nearest to where it was
+/// in the world, with that point's normal, and its relative orientation keeps the part's world
+/// orientation. For the first keyframe with contact, whose object is fixed at its resting pose: a
+/// demonstration records that keyframe when the hand first touches, by when the hand may already
+/// have moved the object (the over-shoulder club had turned 90 degrees about its axis and risen
+/// 11 mm; kept in the object's frame its contacts sat 9 cm from the hand).
+inline void reanchor_contacts(Keyframe& k, const PlacedObject& object, const RigidTransform<double>& X_from,
+                              const RigidTransform<double>& X_to) {
+  const RigidTransform<double> X_WM = X_to * (object.X_WO().inverse() * object.X_WM);
+  auto move = [&](KeyframeContact& c) {
+    const NearestPoint<double> np = nearest_point(object.model, X_WM, Vec3<double>(X_from * c.p_O));
+    c.p_O = X_to.inverse() * np.point;
+    c.n_O = X_to.R.transpose() * np.normal;
+    c.R_PO = Mat3<double>(c.R_PO * X_from.R.transpose() * X_to.R);
+  };
+  for (KeyframeContact& c : k.contacts) move(c);
+  for (HandState& h : k.hands)
+    if (h.contact) move(*h.contact);
+}
+
 }  // namespace detail
 
 /// Adjusts one keyframe (file comment) in `world`, which it resets.
@@ -309,6 +351,13 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   const auto wall0 = std::chrono::steady_clock::now();
   KeyframeAdjustment out;
   Keyframe k = mapped;
+  if (fix_object) {
+    const double moved = (mapped.X_WO.p - X_fixed.p).norm();
+    const double turned = Eigen::AngleAxisd(Mat3<double>(X_fixed.R.transpose() * mapped.X_WO.R)).angle();
+    if (moved > opt.reanchor_distance || turned > opt.reanchor_rotation)
+      detail::reanchor_contacts(k, object, mapped.X_WO, X_fixed);
+    k.X_WO = X_fixed;
+  }
   k.avoid_table =
       mapped.avoid_table.value_or(mapped.kind == KeyframeKind::end || mapped.kind == KeyframeKind::table_depart);
   const Eigen::VectorXd q_open = with_open_hands(robot, mapped.q, mapped.hands);
@@ -352,12 +401,19 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
 
   // 7.2
   GraspController controller(robot, object, NloptMinimizer(opt.controller_optimizer), opt.controller);
+  std::string_view stage = "drive";
+  int iteration = 0;
+  if (opt.trace) controller.observe([&](const ControlStep& c) { opt.trace(AdjustTraceStep{0, stage, iteration, c}); });
   if (start)
     world.restore(*start);
   else
     world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO);
   // ours: gravity stays on while the keyframe wants the object on the table (without it the table
-  // gives no friction and the fingers turn the object for ever); off otherwise, as 7.2 says
+  // gives no friction and the fingers turn the object for ever), and when the drive starts from the
+  // previous keyframe's held grasp: the drive is then a lift, as in execution (9.1), and a grip
+  // squeezing a floating object without gravity pushes it out (the spool of template 1 shot out of
+  // its fingertip pinch at 0.3 m/s once lifted). Off otherwise, as 7.2 says: the world reset at
+  // the keyframe with the object floating in the hands.
   const bool on_table = detail::contains(out.desired, BodyPart::table);
   world.set_gravity(on_table);
   const double t0 = world.time();
@@ -392,6 +448,8 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
                           fix_object, opt.minimization);
     k.q = m.q;
     k.X_WO = m.X_WO;
+    stage = "contact";
+    iteration = out.contact_iterations + 1;
     controller.drive(world, k, opt.settle_timeout, opt.force);
   }
 
@@ -413,6 +471,8 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
       controller.restart();
     }
     world.set_gravity(true);
+    stage = "hold";
+    iteration = out.hold_iterations;
     controller.command_hands(world, k, force);
     out.max_saturation = 0;
     const double th = world.time();
@@ -523,8 +583,13 @@ SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const Plac
         std::ranges::any_of(k.touching, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; });
     const bool fix = first_contact && robot_touches;
     typename W::Snapshot next{};
+    AdjustOptions o = opt;
+    if (opt.trace)
+      o.trace = [&, index = static_cast<int>(i) + 1](const AdjustTraceStep& t) {
+        opt.trace(AdjustTraceStep{index, t.stage, t.iteration, t.step});
+      };
     KeyframeAdjustment a =
-        adjust_keyframe(world, robot, object, k, fix, object.X_WO(), opt, held ? &*held : nullptr, &next);
+        adjust_keyframe(world, robot, object, k, fix, object.X_WO(), o, held ? &*held : nullptr, &next);
     held = next;
     if (robot_touches) first_contact = false;
     out.keyframes.push_back(a);

@@ -15,7 +15,8 @@
 //      terms 1 and 4 over the arm angles with the contacts at their desired distances: a desired
 //      distance inside the object makes the servo press (3.3.1), which is where the force comes from;
 //   6. sets the arm servos' targets to the result; the hands follow the target's hand commands.
-// Both minimisations start from the current arm angles and ignore collisions (9.1).
+// Both minimisations start from the current arm angles and ignore collisions (9.1); ours: phase 1
+// from its own last solution when that is better (step()).
 // Ours, beyond the thesis: the step of 5 is taken from a reference pose, not from the object's
 // current pose: each period the reference moves by the remaining error (phase 1's pose relative to
 // the object's), at most one step, and stays within max_lead of the object. A servo holding a load
@@ -38,6 +39,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <span>
 #include <tuple>
@@ -74,6 +76,7 @@ struct ControlStep {
   RigidTransform<double> X_WO_target;  ///< phase 1's object pose
   RigidTransform<double> X_WO_step;    ///< phase 2's fixed object pose
   Eigen::VectorXd q_servo;             ///< the servo targets set (whole configuration; hands as sampled)
+  Eigen::VectorXd saturation;          ///< each joint's servo saturation when sampled (World::servo_saturation)
   double phase1_cost = 0, phase2_cost = 0;
   int evaluations = 0;  ///< cost evaluations of both phases
 };
@@ -202,9 +205,16 @@ class GraspController {
   }
 
   [[nodiscard]] const GraspControllerOptions& options() const { return options_; }
-  /// Forgets phase 2's reference pose (the next step starts it at the object's pose): after a
-  /// reset or restore of the world. drive() does it itself.
-  void restart() { reference_.reset(); }
+  /// Forgets phase 2's reference pose (the next step starts it at the object's pose) and phase 1's
+  /// last solution: after a reset or restore of the world, or a new target. drive() does it itself.
+  void restart() {
+    reference_.reset();
+    phase1_.reset();
+  }
+
+  /// Calls `f` with every control step once its servo targets are set (a trace, for tools and
+  /// debugging); an empty function turns it off.
+  void observe(std::function<void(const ControlStep&)> f) { observer_ = std::move(f); }
 
   /// The target's hand commands: each hand's preshape and grasp, at `force` when given, else the
   /// target's own level.
@@ -230,6 +240,7 @@ class GraspController {
     ControlStep out;
     out.time = now.time;
     out.X_WO = now.X_WO;
+    out.saturation = world.servo_saturation();
     out.touching = detail::parts_of(now.touching);
     std::vector<BodyPart> robot_touching;
     for (BodyPart p : out.touching)
@@ -261,7 +272,14 @@ class GraspController {
     detail::PhaseOneCost<R> p1(*robot_, now.q, target, targets, attached, out.controlling, now.X_WO, options_.weights);
     const BoxBounds bounds = arm_bounds();
     const Eigen::VectorXd x0 = arm_vector(now.q);
-    const MinimizationResult r1 = optimizer_.minimize(p1, bounds, x0);
+    // ours: phase 1 starts from the better of the current arm angles (9.1) and its own last
+    // solution, so that a budget too small to converge in one period carries on converging over
+    // the next ones instead of returning a differently unconverged target every period (the
+    // two-hand carton's target jumped 3 cm between periods and the scene never settled)
+    Eigen::VectorXd start1 = x0;
+    if (phase1_ && p1(*phase1_) < p1(x0)) start1 = *phase1_;
+    const MinimizationResult r1 = optimizer_.minimize(p1, bounds, start1);
+    phase1_ = r1.x;
     out.X_WO_target = p1.object_pose(r1.x);
     out.phase1_cost = r1.cost;
 
@@ -291,6 +309,7 @@ class GraspController {
     for (Eigen::Index i : hand_indices_()) out.q_servo[i] = now.q[i];
     out.evaluations = r1.evaluations + r2.evaluations;
     world.set_joint_targets(out.q_servo);
+    if (observer_) observer_(out);
     return out;
   }
 
@@ -353,6 +372,8 @@ class GraspController {
   robot_data_t<R> data_;
   RigidTransform<double> X_OM_;
   std::optional<RigidTransform<double>> reference_;      ///< phase 2's object pose of the last step
+  std::optional<Eigen::VectorXd> phase1_;                ///< phase 1's arm angles of the last step
+  std::function<void(const ControlStep&)> observer_;     ///< observe()
   std::array<Eigen::Index, 2 * arm_joint_count> arm_{};  ///< q indices of the arm angles, right arm first
   std::vector<Eigen::Index> hand_;                       ///< q indices of the hand angles, left hand first
 };
