@@ -51,16 +51,9 @@ namespace {
 
 using io::Json;
 
-struct AdaptCommandOptions {
-  std::string object;
-  int template_id = 0;  // 0: the database's choice
-  std::string database;
-  std::string coefficients;
-  std::string robot, robot_sidecar;
-  std::string group_sets;  // empty: the coefficients file's
+struct AdaptCommandOptions : AdaptStageOptions {
   std::size_t top = 10;
   std::string out;
-  std::string candidate = "1";  // --candidate K, 1-based; checked once the candidates are counted
   bool json = false;
 };
 
@@ -91,7 +84,7 @@ void for_each_mapped_contact(const GraspSequence& s,
 }
 
 /// The adaptation's options: the coefficients file's group sets unless --group-sets names others.
-std::optional<AdaptOptions> adapt_options_or_report(const AdaptCommandOptions& opt, const io::CoefficientsFile& c) {
+std::optional<AdaptOptions> adapt_options_or_report(const AdaptStageOptions& opt, const io::CoefficientsFile& c) {
   AdaptOptions ao;
   ao.match.rules = c.group_sets;
   if (opt.group_sets.empty()) return ao;
@@ -105,7 +98,7 @@ std::optional<AdaptOptions> adapt_options_or_report(const AdaptCommandOptions& o
 }
 
 /// The template: --template's, else the database's choice (5.3); nullptr after reporting why none.
-const GraspSequence* template_or_report(const AdaptCommandOptions& opt, const TemplateDatabase& db,
+const GraspSequence* template_or_report(const AdaptStageOptions& opt, const TemplateDatabase& db,
                                         const PlacedObject& placed, int& template_id) {
   template_id = opt.template_id;
   if (template_id == 0) {
@@ -139,7 +132,7 @@ std::optional<std::size_t> candidate_or_report(const std::string& value, std::si
 }
 
 /// What the mapped sequence file says of where it came from (inputs by file name).
-SequenceProvenance adapt_provenance(const AdaptCommandOptions& opt, int template_id, const GraspSequence& templ,
+SequenceProvenance adapt_provenance(const AdaptStageOptions& opt, int template_id, const GraspSequence& templ,
                                     const AdaptOptions& ao, std::size_t candidate, std::size_t candidates) {
   namespace fs = std::filesystem;
   SequenceProvenance p;
@@ -152,6 +145,80 @@ SequenceProvenance adapt_provenance(const AdaptCommandOptions& opt, int template
                std::string(name_of(ao.match.rules)) + " group sets, coefficients " +
                fs::path(opt.coefficients).filename().string();
   return p;
+}
+
+/// The stage's inputs read and the template adapted: the database, coefficients and robot files,
+/// the template, every candidate; nullopt (rc set) after reporting.
+struct AdaptStage {
+  RobotModel robot;
+  TemplateDatabase db;
+  AdaptOptions options;
+  PlacedObject placed;
+  int template_id = 0;
+  const GraspSequence* templ = nullptr;
+  Adaptation adaptation;
+  std::size_t candidate = 1;  ///< --candidate's K, checked
+  double ms = 0;              ///< the adaptation's wall time
+};
+
+}  // namespace
+
+void add_adapt_stage_options(CLI::App* cmd, AdaptStageOptions& opt) {
+  opt.database = data_file("database.json");
+  opt.coefficients = data_file(std::filesystem::path("adaptation") / "coefficients.json");
+  cmd->add_option("--template", opt.template_id, "Template id (1-7); default: the database's choice")
+      ->check(CLI::Range(1, 7))
+      ->type_name("ID");
+  cmd->add_option("--database", opt.database, "Template database file")->capture_default_str()->type_name("FILE");
+  cmd->add_option("--coefficients", opt.coefficients, "Quality coefficients file")
+      ->capture_default_str()
+      ->type_name("FILE");
+  cmd->add_option("--group-sets", opt.group_sets,
+                  "Group-set reading instead of the coefficients': thesis, contiguous-runs, with-gaps")
+      ->type_name("R");
+  cmd->add_option("--candidate", opt.candidate,
+                  "Which ranked candidate to map through, 1-based: 1 is the best; at most the number of candidates")
+      ->capture_default_str()
+      ->type_name("K");
+}
+
+namespace {
+
+/// Reads the stage's inputs and adapts (run_adapt and mapped_sequence_or_report); returns the
+/// exit code, exit_ok when `out` is complete.
+int run_adapt_stage(const AdaptStageOptions& opt, const ObjectModel& m, std::optional<AdaptStage>& out) {
+  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
+  if (!robot) return exit_bad_input;
+  // the templates' keyframes must have the robot's joint angles
+  const std::optional<TemplateDatabase> db =
+      read_or_report(io::read_database(opt.database, robot->configuration_size()));
+  if (!db) return exit_bad_input;
+  const std::optional<io::CoefficientsFile> coeffs = read_or_report(io::read_coefficients(opt.coefficients));
+  if (!coeffs) return exit_bad_input;
+  const std::optional<AdaptOptions> ao = adapt_options_or_report(opt, *coeffs);
+  if (!ao) return exit_bad_input;
+  out.emplace(AdaptStage{*robot, *db, *ao, place_on_table(m), 0, nullptr, {}, 1, 0});
+  AdaptStage& st = *out;
+  st.templ = template_or_report(opt, st.db, st.placed, st.template_id);
+  if (st.templ == nullptr) return exit_bad_input;
+  const auto t0 = std::chrono::steady_clock::now();
+  st.adaptation = adapt_candidates(st.robot, *st.templ, st.placed, coeffs->coefficients, st.options);
+  st.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (st.adaptation.candidates.empty()) {
+    report(opt.object + ": no candidate alignment with template " + std::to_string(st.template_id));
+    return exit_failed;
+  }
+  const std::optional<std::size_t> k = candidate_or_report(opt.candidate, st.adaptation.candidates.size());
+  if (!k) return exit_bad_input;
+  st.candidate = *k;
+  return exit_ok;
+}
+
+/// The stage's template mapped through ranked candidate k (1-based), with its provenance.
+GraspSequence mapped_through(const AdaptStageOptions& opt, const AdaptStage& st, std::size_t k) {
+  GraspSequence s = map_sequence(st.robot, *st.templ, st.placed, st.adaptation.candidates[k - 1].match);
+  s.provenance = adapt_provenance(opt, st.template_id, *st.templ, st.options, k, st.adaptation.candidates.size());
+  return s;
 }
 
 /// What run_adapt found, for printing.
@@ -231,45 +298,20 @@ void print_adapt_text(const AdaptRun& r) {
 int run_adapt(const AdaptCommandOptions& opt) {
   const std::optional<ObjectModel> m = read_or_report(io::read_object(opt.object));
   if (!m) return exit_bad_input;
-  const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
-  if (!robot) return exit_bad_input;
-  // the templates' keyframes must have the robot's joint angles
-  const std::optional<TemplateDatabase> db =
-      read_or_report(io::read_database(opt.database, robot->configuration_size()));
-  if (!db) return exit_bad_input;
-  const std::optional<io::CoefficientsFile> coeffs = read_or_report(io::read_coefficients(opt.coefficients));
-  if (!coeffs) return exit_bad_input;
-  const std::optional<AdaptOptions> ao = adapt_options_or_report(opt, *coeffs);
-  if (!ao) return exit_bad_input;
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
-  const PlacedObject placed = place_on_table(*m);
-  int template_id = 0;
-  const GraspSequence* templ = template_or_report(opt, *db, placed, template_id);
-  if (templ == nullptr) return exit_bad_input;
-  const auto t0 = std::chrono::steady_clock::now();
-  const Adaptation a = adapt_candidates(*robot, *templ, placed, coeffs->coefficients, *ao);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (a.candidates.empty()) {
-    report(opt.object + ": no candidate alignment with template " + std::to_string(template_id));
-    return exit_failed;
-  }
-  const std::optional<std::size_t> k = candidate_or_report(opt.candidate, a.candidates.size());
-  if (!k) return exit_bad_input;
-  GraspSequence best = map_sequence(*robot, *templ, placed, a.candidates.front().match);
-  best.provenance = adapt_provenance(opt, template_id, *templ, *ao, 1, a.candidates.size());
+  std::optional<AdaptStage> st;
+  if (const int rc = run_adapt_stage(opt, *m, st); rc != exit_ok) return rc;
+  const GraspSequence best = mapped_through(opt, *st, 1);
   GraspSequence chosen;  // the K-th candidate's, when it is not the best
-  if (*k != 1) {
-    chosen = map_sequence(*robot, *templ, placed, a.candidates[*k - 1].match);
-    chosen.provenance = adapt_provenance(opt, template_id, *templ, *ao, *k, a.candidates.size());
-  }
-  const GraspSequence& mapped = *k == 1 ? best : chosen;
+  if (st->candidate != 1) chosen = mapped_through(opt, *st, st->candidate);
+  const GraspSequence& mapped = st->candidate == 1 ? best : chosen;
   if (!opt.out.empty()) {
     if (auto w = io::write_sequence(opt.out, mapped); !w) {
       report(w.error().message);
       return exit_failed;
     }
   }
-  const AdaptRun run{opt, *m, template_id, *templ, *ao, a, best, *k, ms};
+  const AdaptRun run{opt, *m, st->template_id, *st->templ, st->options, st->adaptation, best, st->candidate, st->ms};
   if (opt.json)
     print_adapt_json(run);
   else
@@ -358,10 +400,17 @@ int run_learn(const LearnCommandOptions& opt) {
 
 }  // namespace
 
+int mapped_sequence_or_report(const AdaptStageOptions& opt, GraspSequence& out) {
+  const std::optional<ObjectModel> m = read_or_report(io::read_object(opt.object));
+  if (!m) return exit_bad_input;
+  std::optional<AdaptStage> st;
+  if (const int rc = run_adapt_stage(opt, *m, st); rc != exit_ok) return rc;
+  out = mapped_through(opt, *st, st->candidate);
+  return exit_ok;
+}
+
 void add_adapt_command(CLI::App& app, std::function<int()>& action) {
   auto opt = std::make_shared<AdaptCommandOptions>();
-  opt->database = data_file("database.json");
-  opt->coefficients = data_file(std::filesystem::path("adaptation") / "coefficients.json");
   opt->robot = default_robot_path();
   CLI::App* cmd = app.add_subcommand(
       "adapt",
@@ -369,25 +418,11 @@ void add_adapt_command(CLI::App& app, std::function<int()>& action) {
       "candidate by the ten penalties, rank them by quality, and map the template's contacts through the best "
       "(--out: through the best, or the K-th of --candidate K)");
   cmd->add_option("object", opt->object, "Object file (.json)")->required()->type_name("OBJECT.json");
-  cmd->add_option("--template", opt->template_id, "Template id (1-7); default: the database's choice")
-      ->check(CLI::Range(1, 7))
-      ->type_name("ID");
-  cmd->add_option("--database", opt->database, "Template database file")->capture_default_str()->type_name("FILE");
-  cmd->add_option("--coefficients", opt->coefficients, "Quality coefficients file")
-      ->capture_default_str()
-      ->type_name("FILE");
+  add_adapt_stage_options(cmd, *opt);
   add_robot_options(cmd, opt->robot, opt->robot_sidecar);
-  cmd->add_option("--group-sets", opt->group_sets,
-                  "Group-set reading instead of the coefficients': thesis, contiguous-runs, with-gaps")
-      ->type_name("R");
   cmd->add_option("--top", opt->top, "Candidates to print (text)")->capture_default_str()->check(CLI::Range(1, 100000));
   cmd->add_option("--out", opt->out, "Write the sequence mapped through the best candidate (or --candidate's)")
       ->type_name("SEQ.json");
-  cmd->add_option("--candidate", opt->candidate,
-                  "Which ranked candidate --out maps through, 1-based: 1 is the best; at most the number of "
-                  "candidates")
-      ->capture_default_str()
-      ->type_name("K");
   cmd->add_flag("--json", opt->json,
                 "Print a JSON document: every candidate with its penalties, the best's contacts, --out and the "
                 "candidate written");

@@ -2,8 +2,12 @@
 //
 //   wbgrasp adjust SEQUENCE.json --object OBJECT.json [--out ADJUSTED.json] [--json]
 //                  [--trace TRACE.jsonl] [--robot R.json|R.urdf] [--robot-sidecar FILE]
+//   wbgrasp adjust OBJECT.json [--template ID] [--candidate K] [--database FILE]
+//                  [--coefficients FILE] [--group-sets R] [--out ...] [--json] [--trace ...]
 //
 // SEQUENCE.json is a mapped sequence (`adapt --out`); OBJECT.json the object it was mapped onto.
+// The second form runs selection and adaptation first, as `adapt OBJECT.json --out` would (the
+// template --template's or the database's choice, mapped through the K-th ranked candidate).
 // Every keyframe is minimised (7.1), set up in the simulator and made to touch (7.2), and held
 // under gravity (7.3), with the grasp controller of 7.4 (adjustment/adjust_keyframes.hpp).
 // Prints per keyframe its kind, the desired and the made contacts by part, the loops' iterations,
@@ -39,9 +43,12 @@ namespace {
 using io::Json;
 
 struct AdjustCommandOptions {
-  std::string sequence;
-  std::string object;
+  std::string sequence;  ///< the mapped sequence, or the object of the convenience form
+  std::string object;    ///< empty: the convenience form (selection and adaptation first)
   std::string robot, robot_sidecar;
+  AdaptStageOptions stage;  ///< the convenience form's --template, --candidate, --database, ...
+  bool stage_options_given = false;
+  std::string adapted;  ///< the convenience form: where the mapped sequence came from (its provenance)
   std::string out;
   std::string trace;
   bool json = false;
@@ -132,11 +139,39 @@ std::string keyframe_line(std::size_t i, const KeyframeAdjustment& a) {
   return line;
 }
 
-int run_adjust(const AdjustCommandOptions& opt) {
+/// The sequence to adjust: the file's, or in the convenience form the object's mapped sequence
+/// (as `adapt OBJECT.json --out` would write it); nullopt (rc set) after reporting.
+std::optional<GraspSequence> sequence_or_report(AdjustCommandOptions& opt, int& rc) {
+  if (!opt.object.empty()) {
+    if (opt.stage_options_given) {
+      report("--template, --candidate, --database, --coefficients and --group-sets go with adjust OBJECT.json, "
+             "not with a sequence and --object");
+      rc = exit_bad_input;
+      return std::nullopt;
+    }
+    std::optional<GraspSequence> seq = read_or_report(io::read_sequence(opt.sequence));
+    if (!seq) rc = exit_bad_input;
+    return seq;
+  }
+  opt.object = opt.sequence;
+  opt.stage.object = opt.sequence;
+  opt.stage.robot = opt.robot;
+  opt.stage.robot_sidecar = opt.robot_sidecar;
+  GraspSequence mapped;
+  rc = mapped_sequence_or_report(opt.stage, mapped);
+  if (rc != exit_ok) return std::nullopt;
+  const SequenceProvenance p = mapped.provenance.value_or(SequenceProvenance{});
+  opt.adapted = p.source + ", " + p.settings;
+  opt.sequence = opt.object + " (adapted: " + opt.adapted + ")";
+  return mapped;
+}
+
+int run_adjust(AdjustCommandOptions opt) {
   const std::optional<RobotModel> robot = read_robot_option(opt.robot, opt.robot_sidecar);
   if (!robot) return exit_bad_input;
-  std::optional<GraspSequence> seq = read_or_report(io::read_sequence(opt.sequence));
-  if (!seq) return exit_bad_input;
+  int rc = exit_ok;
+  std::optional<GraspSequence> seq = sequence_or_report(opt, rc);
+  if (!seq) return rc;
   if (auto c = io::check_sequence_robot(*seq, robot->configuration_size(), opt.sequence); !c) {
     report(c.error().message);
     return exit_bad_input;
@@ -178,7 +213,8 @@ int run_adjust(const AdjustCommandOptions& opt) {
     GraspSequence out = a.sequence;
     SequenceProvenance p = seq->provenance.value_or(SequenceProvenance{});
     p.tool = std::string("wbgrasp ") + WBGRASP_VERSION + " adjust";
-    p.source = std::filesystem::path(opt.sequence).filename().string();
+    p.source = opt.adapted.empty() ? std::filesystem::path(opt.sequence).filename().string()
+                                   : "adapted on the fly: " + opt.adapted;
     p.object = std::filesystem::path(opt.object).filename().string();
     p.robot = std::filesystem::path(robot_file_of(opt.robot)).filename().string();
     p.report = lines.substr(0, lines.empty() ? 0 : lines.size() - 1);
@@ -225,16 +261,24 @@ void add_adjust_command(CLI::App& app, std::function<int()>& action) {
       "adjust",
       "Adjust a mapped grasp sequence until every keyframe makes its contacts and holds the object "
       "under gravity (thesis ch. 7). Exit 0 feasible, 1 infeasible (reason on stderr), 2 bad input.");
-  cmd->add_option("sequence", opt->sequence, "The mapped sequence (adapt --out)")->required()->type_name("SEQ.json");
-  cmd->add_option("--object", opt->object, "The object the sequence was mapped onto")
+  cmd->add_option("sequence", opt->sequence,
+                  "The mapped sequence (adapt --out); or an object, adapted first (selection and adaptation as "
+                  "adapt OBJECT.json --out would run them)")
       ->required()
+      ->type_name("SEQ.json|OBJECT.json");
+  cmd->add_option("--object", opt->object, "The object the sequence was mapped onto (omit for adjust OBJECT.json)")
       ->type_name("OBJECT.json");
+  add_adapt_stage_options(cmd, opt->stage);
   cmd->add_option("--out", opt->out, "Write the adjusted sequence here (only when feasible)")
       ->type_name("ADJUSTED.json");
   cmd->add_option("--trace", opt->trace, "Write every control step as a line of JSON here")->type_name("TRACE.jsonl");
   cmd->add_flag("--json", opt->json, "Print the report as JSON");
   add_robot_options(cmd, opt->robot, opt->robot_sidecar);
-  cmd->callback([opt, &action] { action = [opt] { return run_adjust(*opt); }; });
+  cmd->callback([opt, cmd, &action] {
+    for (const char* o : {"--template", "--candidate", "--database", "--coefficients", "--group-sets"})
+      if (cmd->count(o) > 0) opt->stage_options_given = true;
+    action = [opt] { return run_adjust(*opt); };
+  });
 }
 
 }  // namespace wbgrasp::tool

@@ -4,8 +4,34 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
+
+namespace wbgrasp {
+struct GraspSequence;
+}
 
 namespace wbgrasp::tool {
+
+/// The inputs of the adaptation stage (selection, then adaptation, ch. 5-6), which `adapt` runs
+/// and later stages run first when given an object instead of a sequence (adjust OBJECT.json).
+struct AdaptStageOptions {
+  std::string object;
+  int template_id = 0;  ///< 0: the database's choice
+  std::string database;
+  std::string coefficients;
+  std::string robot, robot_sidecar;
+  std::string group_sets;       ///< empty: the coefficients file's
+  std::string candidate = "1";  ///< --candidate K, 1-based; checked once the candidates are counted
+};
+
+/// Defaults of the adaptation stage's files, and its options on `cmd` (--template, --database,
+/// --coefficients, --group-sets, --candidate; not the robot's). (adapt_command.cpp)
+void add_adapt_stage_options(CLI::App* cmd, AdaptStageOptions& opt);
+
+/// The sequence `adapt --out` would write for `opt`: the template (--template's or the
+/// database's choice) mapped onto the object through the K-th ranked candidate. On failure it
+/// reports why and returns the exit code (bad input 2, no candidate 1). (adapt_command.cpp)
+int mapped_sequence_or_report(const AdaptStageOptions& opt, GraspSequence& out);
 
 /// Registers `object` and its subcommands on `app`; when one of them is chosen on the command line,
 /// `action` is set to the function that runs it and returns the exit code. (object_command.cpp)

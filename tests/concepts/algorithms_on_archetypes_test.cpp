@@ -7,15 +7,31 @@
 
 #include "archetypes.hpp"
 #include "wbgrasp/adaptation/adapt.hpp"
+#include "wbgrasp/control/grasp_controller.hpp"
 #include "wbgrasp/demonstration/record_demonstration.hpp"
 #include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
+#include "wbgrasp/optimization/levenberg_marquardt.hpp"
 
 namespace concepts_algorithms_on_archetypes_test {  // each test file's own: unity batches
 
 using namespace wbgrasp;
 
 namespace {
+
+// The toy world whose right hand touches the object until `release` s, then nothing does.
+struct ReleasingWorld : archetype::ToyWorld {
+  explicit ReleasingWorld(double release_at) : ToyWorld(0), release(release_at) {}
+  double release;
+  [[nodiscard]] std::vector<archetype::Contact> contacts() const {
+    if (time() >= release) return {};
+    archetype::Contact c;
+    c.part = BodyPart::right_hand;
+    c.n_W = Vec3<double>::UnitX();
+    return {c};
+  }
+};
+static_assert(World<ReleasingWorld>);
 
 std::filesystem::path data_dir() { return std::filesystem::path(WBGRASP_SOURCE_DIR) / "examples" / "data"; }
 
@@ -60,6 +76,38 @@ TEST_CASE("adapt_candidates and map_sequence run on the toy robot") {
   for (const AdaptationCandidate& cand : a.candidates) CHECK(std::isfinite(cand.quality));
   const GraspSequence mapped = map_sequence(robot, templ, box, a.best()->match);
   CHECK(mapped.keyframes.size() == templ.keyframes.size());
+}
+
+TEST_CASE("GraspController::drive runs on the toy robot: dropped 1 s after the last touch; never touched, not dropped") {
+  const archetype::ToyRobot robot(0);
+  const PlacedObject box = place_on_table(io::read_object(data_dir() / "objects" / "box.json").value());
+  Keyframe target;
+  target.q = Eigen::VectorXd::Zero(48);
+  target.X_WO = box.X_WO();
+  // the toy world stands still, so it would settle after min_samples: too many samples to settle here
+  GraspControllerOptions o;
+  o.settle.min_samples = 100000;
+  GraspController controller(robot, box, LevenbergMarquardt(), o);
+  CHECK(controller.options().drop_time == 1.0);
+
+  ReleasingWorld held(0.3);  // the hand lets go at 0.3 s
+  held.set_table(false);
+  held.set_gravity(false);
+  held.reset(target.q, box.X_WO());
+  const DriveResult d = controller.drive(held, target, 5.0);
+  CHECK(d.dropped);
+  CHECK_FALSE(d.settled);
+  // the last touch was sampled at 0.28 s (a 20 ms period): given up at the sample 1 s later (1.28 s, or 1.30 s by roundoff)
+  CHECK(d.time == doctest::Approx(1.29).epsilon(0.02));
+
+  ReleasingWorld never(0.0);  // nothing ever touches: no drop, the drive runs to its time-out
+  never.set_table(false);
+  never.set_gravity(false);
+  never.reset(target.q, box.X_WO());
+  const DriveResult n = controller.drive(never, target, 2.0);
+  CHECK_FALSE(n.dropped);
+  CHECK_FALSE(n.settled);
+  CHECK(n.time == doctest::Approx(2.0).epsilon(0.011));
 }
 
 }  // namespace concepts_algorithms_on_archetypes_test

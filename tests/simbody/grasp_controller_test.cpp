@@ -9,7 +9,7 @@
 
 #include "../robot/humanoid_fixture.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
-#include "wbgrasp/optimization/nlopt_minimizer.hpp"
+#include "wbgrasp/optimization/levenberg_marquardt.hpp"
 #include "wbgrasp/simbody/robot_world.hpp"
 
 namespace simbody_grasp_controller_test {  // each test file's own: unity batches
@@ -35,11 +35,7 @@ TEST_CASE("GraspController: the palm-top template's keyframes, driven on its own
   const Keyframe& end = s.keyframes.back();
   world.reset(with_open_hands(robot, grasp.q, grasp.hands), jar.X_WO());
 
-  NloptSettings ns;
-  ns.algorithm = NloptAlgorithm::lbfgs;
-  ns.max_evaluations = 300;
-  ns.difference = FiniteDifference::forward;
-  GraspController controller(robot, jar, NloptMinimizer(ns));
+  GraspController controller(robot, jar, LevenbergMarquardt());
 
   const DriveResult g = controller.drive(world, grasp, 3.0);
   MESSAGE("grasp: settled " << g.settled << " after " << g.time << " s, " << g.steps << " steps, " << g.evaluations

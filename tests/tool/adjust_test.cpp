@@ -1,4 +1,4 @@
-// wbgrasp adjust: the palm-top template adjusted on its own jar is feasible, writes an adjusted
+// wbgrasp adjust: the palm-side template adjusted on its own bottle is feasible, writes an adjusted
 // sequence that demo show reads (desired distances, controlling parts, table flags), and bad input
 // exits 2 with one line naming the file and writes nothing.
 #include <doctest/doctest.h>
@@ -18,17 +18,17 @@ using namespace wbgrasp::test;
 
 namespace {
 const fs::path data = fs::path(WBGRASP_SOURCE_DIR) / "examples" / "data";
-const std::string palm_top = (data / "templates" / "3-palm-top.sequence.json").string();
-const std::string jar = (data / "objects" / "templates" / "3-palm-top.json").string();
+const std::string palm_side = (data / "templates" / "4-palm-side.sequence.json").string();
+const std::string bottle = (data / "objects" / "templates" / "4-palm-side.json").string();
 }  // namespace
 
-TEST_CASE("adjust: the palm-top template on its jar is feasible and its file reads back" *
+TEST_CASE("adjust: the palm-side template on its bottle is feasible and its file reads back" *
           doctest::test_suite("physics-long")) {
   TempDir t;
   const fs::path out = t.path / "adjusted.json";
   const fs::path trace = t.path / "trace.jsonl";
   const Run r =
-      run(t.path, {"adjust", palm_top, "--object", jar, "--out", out.string(), "--json", "--trace", trace.string()});
+      run(t.path, {"adjust", palm_side, "--object", bottle, "--out", out.string(), "--json", "--trace", trace.string()});
   CAPTURE(r.err);
   REQUIRE(r.code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -50,7 +50,7 @@ TEST_CASE("adjust: the palm-top template on its jar is feasible and its file rea
   CHECK(show.code == 0);
 
   // the trace: a line per control step, both keyframes, the first drive and the hold of each, the
-  // end keyframe's last hold step with the jar off the table in the right hand
+  // end keyframe's last hold step with the bottle off the table in the right hand
   std::ifstream in(trace);
   std::string line;
   std::set<std::pair<int, std::string>> stages;
@@ -76,9 +76,25 @@ TEST_CASE("adjust: a missing object file exits 2 with its name and writes nothin
   TempDir t;
   const fs::path out = t.path / "adjusted.json";
   const std::string missing = (t.path / "no-such-object.json").string();
-  const Run r = run(t.path, {"adjust", palm_top, "--object", missing, "--out", out.string()});
+  const Run r = run(t.path, {"adjust", palm_side, "--object", missing, "--out", out.string()});
   CHECK(r.code == 2);
   CHECK(r.err.find("no-such-object.json") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("adjust OBJECT.json: --candidate out of range and stage options beside --object exit 2, naming them") {
+  TempDir t;
+  const fs::path out = t.path / "adjusted.json";
+  const Run zero = run(t.path, {"adjust", bottle, "--template", "4", "--candidate", "0", "--out", out.string()});
+  CHECK(zero.code == 2);
+  CHECK(zero.err.find("--candidate") != std::string::npos);
+  CHECK(zero.err.find("got 0") != std::string::npos);
+  const Run both = run(t.path, {"adjust", palm_side, "--object", bottle, "--template", "4", "--out", out.string()});
+  CHECK(both.code == 2);
+  CHECK(both.err.find("--template") != std::string::npos);
+  const Run missing = run(t.path, {"adjust", (t.path / "none.json").string(), "--out", out.string()});
+  CHECK(missing.code == 2);
+  CHECK(missing.err.find("none.json") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
 

@@ -30,12 +30,13 @@
 //      hand's force raised to high, the snapshot restored, and the hold run again; at most
 //      hold_iterations times.
 // Failures (AdjustFailure), each an operational definition:
-//   unreachable              after minimisation a desired contact's part point is farther than
+//   unreachable              after minimisation a desired contact's robot part point is farther than
 //                            unreachable_distance from where the contact wants it (7.6.3: the contacts
 //                            need angles beyond the joint limits);
 //   unresolved_penetration   after minimisation a collision counted by the cost is deeper than
 //                            unresolved_depth beyond its allowance;
-//   controller_did_not_settle the first drive did not settle within settle_timeout;
+//   controller_did_not_settle the first drive did not settle within settle_timeout, and the hold
+//                            then found the object moving (every robot part still touching);
 //   contacts_not_made        7.2.2 ran out of iterations;
 //   slipped                  7.3 ran out of iterations;
 //   on_table                 7.3 ran out with the object back on the table (or lower than the
@@ -43,7 +44,7 @@
 //   too_heavy                7.3 ran out, an arm servo saturated at its effort during the last hold
 //                            (servo_saturation >= too_heavy_saturation) and the static gravity torques
 //                            at the keyframe (the arms' own weight and the object's, shared by the
-//                            controlling arms) exceed an arm joint's effort.
+//                            controlling arms) exceed too_heavy_static_share of an arm joint's effort.
 //
 // The sequence (adjust_sequence): the start kept; each keyframe in turn, the controlling parts'
 // contacts of the previous successful keyframe replacing its own for those parts (7.3.1), and,
@@ -79,6 +80,7 @@
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/nearest_point.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
+#include "wbgrasp/optimization/levenberg_marquardt.hpp"
 #include "wbgrasp/optimization/nlopt_minimizer.hpp"
 #include "wbgrasp/optimization/simulated_annealing.hpp"
 #include "wbgrasp/robot/forward_kinematics.hpp"
@@ -212,7 +214,9 @@ struct GravityLoad {
 /// One control step of an adjustment, for a trace (AdjustOptions::trace).
 struct AdjustTraceStep {
   int keyframe = 0;        ///< index in the sequence (the start is 0); 0 when adjust_keyframe runs alone
-  std::string_view stage;  ///< "drive" (7.2's first drive), "contact" (7.2.2's drives), "hold" (7.3)
+  /// "drive" (7.2's first drive; iteration 1.. its retries from the held grasp), "contact"
+  /// (7.2.2's drives), "hold" (7.3)
+  std::string_view stage;
   int iteration = 0;       ///< the loop's iteration (0 for the first drive)
   const ControlStep& step;
 };
@@ -221,9 +225,14 @@ struct AdjustTraceStep {
 struct AdjustOptions {
   KeyframeMinimizationOptions minimization{};
   GraspControllerOptions controller{};
-  NloptSettings controller_optimizer{NloptAlgorithm::lbfgs, 300, 1e-6, 1e-10, 0, 0.1, FiniteDifference::forward};
+  /// both phases of every control step; 200 evaluations is about 13 Jacobians (L-BFGS on forward
+  /// differences with 300 never converged: see optimization/levenberg_marquardt.hpp)
+  LevenbergMarquardtSettings controller_optimizer{};
   double settle_timeout = 8.0;                             ///< s of simulated time a drive may take to settle
   int contact_iterations = 4;                              ///< 7.2.2's loop
+  /// drives from the previous keyframe's held grasp run again after the first loses the object
+  /// (deepened, at high force; adjust_keyframe)
+  int drive_retries = 1;
   double contact_deepen = 0.002;                           ///< m per iteration
   int hold_iterations = 3;                                 ///< 7.3's loop
   double hold_deepen = 0.002;                              ///< m per iteration
@@ -232,6 +241,11 @@ struct AdjustOptions {
   double hold_max_rotation = 10 * std::numbers::pi / 180;  ///< rad
   double table_height_after_hold = 0.01;  ///< m: the lowest point above the table after a table-avoiding hold
   double too_heavy_saturation = 0.98;     ///< servo saturation that reads as "at its effort"
+  /// The static check agrees with a saturated hold when the object's and the arms' weight alone
+  /// take more than this share of an arm joint's effort at the keyframe: the rest is what the
+  /// servo's tracking and the squeeze friction needs are left (the two-hand carton at 6 kg needs
+  /// 92 % of the shoulder flexion's effort for gravity alone, and saturates; at 1 kg, 42 %)
+  double too_heavy_static_share = 0.85;
   double unreachable_distance = 0.03;     ///< m
   double unresolved_depth = 0.005;        ///< m beyond a collision's allowance
   /// The first keyframe with contact has its contacts moved onto the object at rest
@@ -247,7 +261,10 @@ struct AdjustOptions {
 
 /// What adjusting one keyframe did.
 struct KeyframeAdjustment {
-  Keyframe keyframe;  ///< the adjusted keyframe (q, X_WO the controller's target; contacts with desired distances)
+  /// The adjusted keyframe: on success q and X_WO as held at the end of the hold (the settled
+  /// configuration, the fingers' angles around the object included), the controlling parts'
+  /// contacts as held, every contact's desired distance; on failure the last target
+  Keyframe keyframe;
   AdjustFailure failure = AdjustFailure::none;
   std::string detail;  ///< a sentence on the failure (which part, how far), empty on success
   KeyframeMinimization minimization;
@@ -380,6 +397,9 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     RobotData data(robot);
     forward_kinematics(robot, data, k.q);
     for (const KeyframeContact& c : targets.contacts) {
+      // the robot's parts only: the table has nothing to reach (a mapped object's table contact
+      // keeps the template's point on the table, 10-14 cm from where the new object rests)
+      if (role_of(c.part) == BodyPartRole::environment) continue;
       const Vec3<double> p_P = body_part_pose(robot, data, c.part) * c.p_P;
       const Vec3<double> want = k.X_WO * Vec3<double>(c.p_O + c.desired() * c.n_O);
       if ((p_P - want).norm() > opt.unreachable_distance)
@@ -400,7 +420,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   }
 
   // 7.2
-  GraspController controller(robot, object, NloptMinimizer(opt.controller_optimizer), opt.controller);
+  GraspController controller(robot, object, LevenbergMarquardt(opt.controller_optimizer), opt.controller);
   std::string_view stage = "drive";
   int iteration = 0;
   if (opt.trace) controller.observe([&](const ControlStep& c) { opt.trace(AdjustTraceStep{0, stage, iteration, c}); });
@@ -410,21 +430,53 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO);
   // ours: gravity stays on while the keyframe wants the object on the table (without it the table
   // gives no friction and the fingers turn the object for ever), and when the drive starts from the
-  // previous keyframe's held grasp: the drive is then a lift, as in execution (9.1), and a grip
-  // squeezing a floating object without gravity pushes it out (the spool of template 1 shot out of
-  // its fingertip pinch at 0.3 m/s once lifted). Off otherwise, as 7.2 says: the world reset at
-  // the keyframe with the object floating in the hands.
+  // previous keyframe's held grasp: the drive is then a move of a held object, as in execution
+  // (9.1); switched off, the grip that balanced gravity and the table pushes the object out (the
+  // palm-top jar left the hand 0.12 s into its lift). Off otherwise, as 7.2 says: the world reset
+  // at the keyframe with the object floating in the hands.
   const bool on_table = detail::contains(out.desired, BodyPart::table);
-  world.set_gravity(on_table);
+  world.set_gravity(on_table || start != nullptr);
   const double t0 = world.time();
-  const DriveResult first = controller.drive(world, k, opt.settle_timeout, opt.force);
-  if (!first.settled) {
-    out.simulated_seconds = world.time() - t0;
-    return finish(AdjustFailure::controller_did_not_settle,
-                  "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s (watched value " +
-                      std::to_string(first.unsettled_index) + " at " + std::to_string(first.unsettled_ratio) +
-                      " x its tolerance)");
+  double retried = 0;  // simulated time of drives a restore took back
+  const auto elapsed = [&] { return retried + world.time() - t0; };
+  std::optional<GraspForce> force = opt.force;
+  DriveResult first = controller.drive(world, k, opt.settle_timeout, force);
+  // ours: a drive from the previous keyframe's held grasp moves a held object, and 7.3's remedy
+  // for a grip that lets go applies to it too: when the object was dropped, or left on the table
+  // by a drive to a table-avoiding keyframe, the contacts of the controlling parts at the start
+  // are deepened by hold_deepen, the hands' force raised to high, the start restored and the drive
+  // run again, drive_retries times (3-apple and 3-tuna-can of the example objects lifted at the
+  // second drive)
+  const auto lost_grip = [&](const DriveResult& d) {
+    return d.dropped ||
+           (*k.avoid_table && detail::contains(detail::parts_of(controller.sample(world).touching), BodyPart::table));
+  };
+  for (int retry = 1; start && retry <= opt.drive_retries && lost_grip(first); ++retry) {
+    retried += world.time() - t0;
+    world.restore(*start);
+    controller.restart();
+    const std::vector<BodyPart> held = controlling_parts(detail::parts_of(controller.sample(world).touching));
+    if (held.empty()) break;
+    for (BodyPart p : held) detail::deepen(k, p, opt.hold_deepen);
+    force = GraspForce::high;
+    world.set_gravity(true);
+    iteration = retry;
+    first = controller.drive(world, k, opt.settle_timeout, force);
   }
+  if (first.dropped) {
+    out.simulated_seconds = elapsed();
+    return finish(AdjustFailure::slipped, "the first drive let go of the object: no robot part touched it for " +
+                                              std::to_string(opt.controller.drop_time) + " s");
+  }
+  // ours: a first drive that does not settle in time is judged by the hold (the thesis waits as
+  // long as it takes); the keyframe fails as controller_did_not_settle only when the hold then
+  // finds the object moving, and a more specific failure otherwise says so in its detail
+  std::string unsettled;
+  if (!first.settled)
+    unsettled = "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s (watched value " +
+                std::to_string(first.unsettled_index) + " at " + std::to_string(first.unsettled_ratio) +
+                " x its tolerance)";
+  const auto noting = [&](std::string why) { return unsettled.empty() ? why : unsettled + "; " + why; };
   for (;; ++out.contact_iterations) {
     const detail::DemoSample s = controller.sample(world);
     const std::vector<BodyPart> touching = detail::parts_of(s.touching);
@@ -433,7 +485,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     for (BodyPart p : out.desired) (detail::contains(touching, p) ? out.made : missing).push_back(p);
     if (missing.empty()) break;
     if (out.contact_iterations >= opt.contact_iterations) {
-      out.simulated_seconds = world.time() - t0;
+      out.simulated_seconds = elapsed();
       std::string names;
       for (BodyPart p : missing) names += (names.empty() ? "" : ", ") + std::string(name_of(p));
       return finish(AdjustFailure::contacts_not_made,
@@ -450,7 +502,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     k.X_WO = m.X_WO;
     stage = "contact";
     iteration = out.contact_iterations + 1;
-    controller.drive(world, k, opt.settle_timeout, opt.force);
+    controller.drive(world, k, opt.settle_timeout, force);
   }
 
   // 7.3
@@ -461,7 +513,6 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     if (role_of(p) != BodyPartRole::environment) held.push_back(p);
   const std::vector<BodyPart> controlling = controlling_parts(held);
   k.controlling = controlling;
-  std::optional<GraspForce> force = opt.force;
   bool saturated = false;
   std::vector<BodyPart> lost;
   bool moved = false, low = false;
@@ -503,8 +554,10 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
       for (BodyPart p : controlling) detail::replace_part_contacts(k, p, now);
       for (Side sd : both_sides)
         if (k.hands[index_of(sd)].grasping && force) k.hands[index_of(sd)].force = *force;
-      out.simulated_seconds = world.time() - t0;
+      out.simulated_seconds = elapsed();
       out.keyframe = k;
+      out.keyframe.q = after.q;
+      out.keyframe.X_WO = after.X_WO;
       out.keyframe.touching = touching;
       out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       if (held_state) *held_state = world.snapshot();
@@ -515,7 +568,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     for (BodyPart p : slipped) detail::deepen(k, p, opt.hold_deepen);
     force = GraspForce::high;
   }
-  out.simulated_seconds = world.time() - t0;
+  out.simulated_seconds = elapsed();
   if (saturated) {
     std::vector<GravityLoad> loads;
     const double share = object.mass_M.mass / static_cast<double>(std::max<std::size_t>(1, controlling.size()));
@@ -525,20 +578,21 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     const Eigen::VectorXd tau = gravity_torques(robot, k.q, loads);
     for (Side sd : both_sides)
       for (Eigen::Index i : robot.arm_q_indices(sd))
-        if (std::abs(tau[i]) > robot.efforts()[i])
-          return finish(AdjustFailure::too_heavy, "joint " + robot.link(robot.joint_of_q(i)).name + " needs " +
-                                                      std::to_string(std::abs(tau[i])) + " N m, its effort is " +
-                                                      std::to_string(robot.efforts()[i]) + " N m");
+        if (std::abs(tau[i]) > opt.too_heavy_static_share * robot.efforts()[i])
+          return finish(AdjustFailure::too_heavy,
+                        noting("joint " + robot.link(robot.joint_of_q(i)).name + " needs " +
+                               std::to_string(std::abs(tau[i])) + " N m against gravity alone, its effort is " +
+                               std::to_string(robot.efforts()[i]) + " N m"));
   }
   if (low)
-    return finish(AdjustFailure::on_table, "the object's lowest point is " + std::to_string(out.hold_height) +
-                                               " m above the table after the hold");
+    return finish(AdjustFailure::on_table, noting("the object's lowest point is " + std::to_string(out.hold_height) +
+                                                  " m above the table after the hold"));
   std::string names;
   for (BodyPart p : lost) names += (names.empty() ? "" : ", ") + std::string(name_of(p));
-  return finish(AdjustFailure::slipped, "after " + std::to_string(opt.hold_iterations) + " holds: moved " +
-                                            std::to_string(out.hold_displacement) + " m, turned " +
-                                            std::to_string(out.hold_rotation) + " rad" +
-                                            (names.empty() ? std::string() : ", let go: " + names));
+  return finish(!unsettled.empty() && lost.empty() ? AdjustFailure::controller_did_not_settle : AdjustFailure::slipped,
+                noting("after " + std::to_string(opt.hold_iterations) + " holds: moved " +
+                       std::to_string(out.hold_displacement) + " m, turned " + std::to_string(out.hold_rotation) +
+                       " rad" + (names.empty() ? std::string() : ", let go: " + names)));
 }
 
 /// The adjustment of a whole sequence.

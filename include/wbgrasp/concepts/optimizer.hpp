@@ -4,7 +4,9 @@
 // grasp controller (7.4) minimises twice per control period; coefficient learning (6.6) anneals.
 // Each is written against this concept, so a user may bring their own method (CMA-ES, a
 // problem-specific Gauss-Newton) as a model of it. The project's models are in optimization/:
-// NLopt's gradient-based and derivative-free local methods and a simulated annealer.
+// NLopt's gradient-based and derivative-free local methods and a simulated annealer. Costs that are
+// sums of squares (the grasp controller's two phases) may also offer their residuals
+// (ResidualFunction) to a LeastSquaresOptimizer: Levenberg-Marquardt in optimization/.
 //
 // Optimisers work in double: the costs they minimise come from forward kinematics and collision
 // queries evaluated in double, and NLopt is double only.
@@ -63,6 +65,33 @@ template <class O, class F = detail::CostArchetype>
 concept Optimizer = CostFunction<F> &&
     requires(O& o, const O& co, F& f, const BoxBounds& b, const Eigen::VectorXd& x0) {
   { o.minimize(f, b, x0) } -> std::convertible_to<MinimizationResult>;
+  { co.name() } -> std::convertible_to<std::string_view>;
+};
+
+/// A least-squares cost: `f.residual_count()` residuals, filled by `f.residuals(x, r)` (r sized
+/// residual_count() by the caller); its cost is |r|^2. Called only with x inside the bounds.
+template <class F>
+concept ResidualFunction = requires(F& f, const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+  { f.residual_count() } -> std::convertible_to<Eigen::Index>;
+  f.residuals(x, r);
+};
+
+namespace detail {
+/// The least a least-squares cost offers, for checking optimisers against the concept.
+struct ResidualArchetype {
+  [[nodiscard]] Eigen::Index residual_count() const { return 0; }
+  void residuals(const Eigen::VectorXd&, Eigen::VectorXd&) const {}
+};
+}  // namespace detail
+
+/// A least-squares optimiser: `o.minimize_residuals(f, bounds, x0)` returns the best point it
+/// found from x0 for the cost |r|^2, never a point outside the bounds (the grasp controller's
+/// phases are sums of squares, control/grasp_controller.hpp; optimization/levenberg_marquardt.hpp
+/// is the project's model).
+template <class O, class F = detail::ResidualArchetype>
+concept LeastSquaresOptimizer = ResidualFunction<F> &&
+    requires(O& o, const O& co, F& f, const BoxBounds& b, const Eigen::VectorXd& x0) {
+  { o.minimize_residuals(f, b, x0) } -> std::convertible_to<MinimizationResult>;
   { co.name() } -> std::convertible_to<std::string_view>;
 };
 

@@ -16,7 +16,10 @@
 //      distance inside the object makes the servo press (3.3.1), which is where the force comes from;
 //   6. sets the arm servos' targets to the result; the hands follow the target's hand commands.
 // Both minimisations start from the current arm angles and ignore collisions (9.1); ours: phase 1
-// from its own last solution when that is better (step()).
+// from its own last solution when that is better (step()). Both costs are sums of squares
+// (detail::ControlCost, term 4c smoothed within GraspControllerOptions::distance_smoothing), so a
+// LeastSquaresOptimizer (Levenberg-Marquardt) solves them through their residuals; any other
+// Optimizer minimises the same value as a scalar.
 // Ours, beyond the thesis: the step of 5 is taken from a reference pose, not from the object's
 // current pose: each period the reference moves by the remaining error (phase 1's pose relative to
 // the object's), at most one step, and stays within max_lead of the object. A servo holding a load
@@ -64,6 +67,15 @@ struct GraspControllerOptions {
   double max_lead = 0.03;           ///< m: how far phase 2's object pose may run ahead of the object
   double max_lead_rotation = 0.3;   ///< rad, likewise
   KeyframeCostWeights weights{};    ///< terms 1-4 of both phases (the collision and table terms are not used)
+  /// m: term 4c's smoothing in both phases (smoothed_contact_distance_cost; ours: the thesis's
+  /// linear term has no curvature for a least-squares method to model)
+  double distance_smoothing = 0.001;
+  /// m: on the table, phase 2's reference integrates upward while phase 1's object pose is more
+  /// than this above the object (step())
+  double lift_threshold = 0.001;
+  /// s: drive() gives up as `dropped` when robot parts touched the object and then none has for
+  /// this long (the object has left the hands; waiting for the time-out would not bring it back)
+  double drop_time = 1.0;
   SettleTolerances settle{};        ///< when drive() calls the scene settled
 };
 
@@ -84,6 +96,7 @@ struct ControlStep {
 /// How a drive to a target ended.
 struct DriveResult {
   bool settled = false;       ///< the 21 averages settled before the time-out
+  bool dropped = false;       ///< robot parts had touched the object, then none for drop_time
   double time = 0;            ///< s of simulated time it ran
   int steps = 0;              ///< control steps
   long evaluations = 0;       ///< cost evaluations
@@ -98,16 +111,23 @@ struct DriveResult {
 
 namespace detail {
 
-/// Phase 1's cost (7.4.1): terms 1-4 over the arm angles, the object pose following the
-/// controlling parts.
+/// Both phases' cost (7.4.1, 7.4.2): terms 1-4 of the keyframe cost over the 14 arm angles as a
+/// sum of squared residuals (a ResidualFunction, and a CostFunction of the same value). Phase 1
+/// (where the object should go): the object pose follows the controlling parts, their current
+/// relative poses `attached` (with no controlling part it stays at X_WO_now). Phase 2 (the arms
+/// that press the contacts at their desired depths): no controlling parts, the object fixed at
+/// X_WO_now = phase 2's step pose, and the object-pose weights 0.
+/// Term 4c is smoothed (smoothed_contact_distance_cost, GraspControllerOptions::distance_smoothing)
+/// so that both phases are smooth least-squares problems. Residuals: 14 arm angles, 3 object
+/// position, 9 object orientation, and per contact 3 position, 9 orientation and 1 distance.
 template <GraspingRobot R>
-class PhaseOneCost {
+class ControlCost {
   using traits = robot_traits<R>;
 
  public:
-  PhaseOneCost(const R& robot, const Eigen::VectorXd& q_now, const Keyframe& target, const KeyframeTargets& targets,
-               std::span<const KeyframeContact> attached, std::span<const BodyPart> controlling,
-               const RigidTransform<double>& X_WO_now, const KeyframeCostWeights& w)
+  ControlCost(const R& robot, const Eigen::VectorXd& q_now, const Keyframe& target, const KeyframeTargets& targets,
+              std::span<const KeyframeContact> attached, std::span<const BodyPart> controlling,
+              const RigidTransform<double>& X_WO_now, const KeyframeCostWeights& w, double distance_smoothing)
       : robot_(&robot),
         q_(q_now),
         q_target_(target.q),
@@ -117,6 +137,7 @@ class PhaseOneCost {
         controlling_(controlling),
         X_now_(X_WO_now),
         w_(w),
+        delta_(distance_smoothing),
         data_(traits::make_data(robot)) {
     std::size_t k = 0;
     for (Side s : KeyframeCost<R>::arm_sides)
@@ -127,34 +148,55 @@ class PhaseOneCost {
     for (std::size_t k = 0; k < arm_.size(); ++k) q[arm_[k]] = x[static_cast<Eigen::Index>(k)];
     return q;
   }
-  /// The object pose the controlling parts put it at for arm angles x (the current pose if none).
+  /// The object pose the controlling parts put it at for arm angles x (X_WO_now if none).
   RigidTransform<double> object_pose(const Eigen::VectorXd& x) {
     traits::forward_kinematics(*robot_, data_, configuration(x));
+    return object_pose_now();
+  }
+  [[nodiscard]] Eigen::Index residual_count() const {
+    return static_cast<Eigen::Index>(arm_.size()) + 12 + 13 * static_cast<Eigen::Index>(targets_->contacts.size());
+  }
+  /// The residuals at arm angles x (the class comment's order); r must have residual_count() rows.
+  void residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    const RigidTransform<double> X = object_pose(x);  // forward kinematics done
+    Eigen::Index i = 0;
+    const double s_arm = std::sqrt(w_.arm), s_p = std::sqrt(w_.object_position),
+                 s_o = std::sqrt(w_.object_orientation), s_cp = std::sqrt(w_.contact_position),
+                 s_co = std::sqrt(w_.contact_orientation);
+    for (std::size_t k = 0; k < arm_.size(); ++k) r[i++] = s_arm * (x[static_cast<Eigen::Index>(k)] - q_target_[arm_[k]]);
+    r.segment<3>(i) = s_p * (X.p - X_target_.p);
+    i += 3;
+    const Mat3<double> dR = X.R - X_target_.R;
+    r.segment<9>(i) = s_o * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dR.data());
+    i += 9;
+    for (const KeyframeContact& c : targets_->contacts) {
+      const RigidTransform<double> X_WP = traits::body_part_pose(*robot_, data_, c.part);
+      const Vec3<double> p_O = X * c.p_O, n = X.R * c.n_O, p_P = X_WP * c.p_P;
+      const Vec3<double> v = p_P - p_O;
+      r.segment<3>(i) = s_cp * (v - n.dot(v) * n);  // contact_position_cost's vector
+      i += 3;
+      const Mat3<double> dC = Mat3<double>(X_WP.R.transpose() * X.R) - c.R_PO;
+      r.segment<9>(i) = s_co * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dC.data());
+      i += 9;
+      const double e = c.desired() - contact_normal_distance(p_O, n, p_P);
+      const double h = w_.contact_distance * smoothed_contact_distance_cost(c.desired(), c.desired() - e, delta_);
+      r[i++] = std::copysign(std::sqrt(std::max(h, 0.0)), e);
+    }
+  }
+  /// |residuals(x)|^2.
+  double operator()(const Eigen::VectorXd& x) {
+    r_.resize(residual_count());
+    residuals(x, r_);
+    return r_.squaredNorm();
+  }
+
+ private:
+  RigidTransform<double> object_pose_now() {
     const auto X = object_pose_from_parts(attached_, controlling_,
                                           [&](BodyPart p) { return traits::body_part_pose(*robot_, data_, p); });
     return X ? *X : X_now_;
   }
-  double operator()(const Eigen::VectorXd& x) {
-    const RigidTransform<double> X = object_pose(x);  // forward kinematics done
-    double arm = 0;
-    for (std::size_t k = 0; k < arm_.size(); ++k) {
-      const double d = x[static_cast<Eigen::Index>(k)] - q_target_[arm_[k]];
-      arm += d * d;
-    }
-    double pos = 0, ori = 0, dist = 0;
-    for (const KeyframeContact& c : targets_->contacts) {
-      const RigidTransform<double> X_WP = traits::body_part_pose(*robot_, data_, c.part);
-      const Vec3<double> p_O = X * c.p_O, n = X.R * c.n_O, p_P = X_WP * c.p_P;
-      pos += contact_position_cost(p_O, n, p_P);
-      ori += orientation_cost(Mat3<double>(X_WP.R.transpose() * X.R), c.R_PO);
-      dist += contact_distance_cost(c.desired(), contact_normal_distance(p_O, n, p_P));
-    }
-    return w_.arm * arm + w_.object_position * object_position_cost(X.p, X_target_.p) +
-           w_.object_orientation * orientation_cost(X.R, X_target_.R) + w_.contact_position * pos +
-           w_.contact_orientation * ori + w_.contact_distance * dist;
-  }
 
- private:
   const R* robot_;
   Eigen::VectorXd q_, q_target_;
   RigidTransform<double> X_target_;
@@ -163,9 +205,21 @@ class PhaseOneCost {
   std::span<const BodyPart> controlling_;
   RigidTransform<double> X_now_;
   KeyframeCostWeights w_;
+  double delta_;
   robot_data_t<R> data_;
+  Eigen::VectorXd r_;
   std::array<Eigen::Index, 2 * arm_joint_count> arm_{};
 };
+
+/// Minimises a control cost with `o`: through its residuals when `o` is a LeastSquaresOptimizer,
+/// else as a scalar cost.
+template <class O, class C>
+MinimizationResult minimize_control_cost(O& o, C& cost, const BoxBounds& b, const Eigen::VectorXd& x0) {
+  if constexpr (LeastSquaresOptimizer<O, C>)
+    return o.minimize_residuals(cost, b, x0);
+  else
+    return o.minimize(cost, b, x0);
+}
 
 /// The pose a bounded step from X toward X_goal.
 inline RigidTransform<double> step_toward(const RigidTransform<double>& X, const RigidTransform<double>& X_goal,
@@ -183,8 +237,8 @@ inline RigidTransform<double> step_toward(const RigidTransform<double>& X, const
 
 /// The grasp controller (file comment), for one robot and one object.
 /// @tparam R a GraspingRobot in double
-/// @tparam O an Optimizer (concepts/optimizer.hpp) for both phases, e.g. NloptMinimizer with a
-///           gradient method and a small evaluation budget
+/// @tparam O a LeastSquaresOptimizer or an Optimizer (concepts/optimizer.hpp) for both phases:
+///           LevenbergMarquardt with a small evaluation budget, or NloptMinimizer
 template <GraspingRobot R, class O>
 class GraspController {
   using traits = robot_traits<R>;
@@ -269,7 +323,8 @@ class GraspController {
     }
 
     // phase 1: where the object should go
-    detail::PhaseOneCost<R> p1(*robot_, now.q, target, targets, attached, out.controlling, now.X_WO, options_.weights);
+    detail::ControlCost<R> p1(*robot_, now.q, target, targets, attached, out.controlling, now.X_WO, options_.weights,
+                              options_.distance_smoothing);
     const BoxBounds bounds = arm_bounds();
     const Eigen::VectorXd x0 = arm_vector(now.q);
     // ours: phase 1 starts from the better of the current arm angles (9.1) and its own last
@@ -278,15 +333,25 @@ class GraspController {
     // two-hand carton's target jumped 3 cm between periods and the scene never settled)
     Eigen::VectorXd start1 = x0;
     if (phase1_ && p1(*phase1_) < p1(x0)) start1 = *phase1_;
-    const MinimizationResult r1 = optimizer_.minimize(p1, bounds, start1);
+    const MinimizationResult r1 = detail::minimize_control_cost(optimizer_, p1, bounds, start1);
     phase1_ = r1.x;
     out.X_WO_target = p1.object_pose(r1.x);
     out.phase1_cost = r1.cost;
 
-    // phase 2: the arms that press the contacts at their desired depths, the object a step on
-    // on the table the table holds the object: no integral action (it would press the object
-    // into the table to correct a pose the table decides), steps from the object's pose
-    if (!reference_ || now.touching.test(index_of(BodyPart::table))) reference_ = now.X_WO;
+    // phase 2: the arms that press the contacts at their desired depths, the object a step on.
+    // On the table the table holds the object: no integral action along or into it (it would
+    // press the object into the table to correct a pose the table decides), steps from the
+    // object's pose; except upward toward a target above, where the reference keeps integrating
+    // (ours): a lift's load makes the servos sag by more than one step, and a reference restarted
+    // at the object every period never lifted it (the under-arm sign, the template-1 examples)
+    if (!reference_) {
+      reference_ = now.X_WO;
+    } else if (now.touching.test(index_of(BodyPart::table))) {
+      const double z = reference_->p.z();
+      reference_ = now.X_WO;
+      if (out.X_WO_target.p.z() > now.X_WO.p.z() + options_.lift_threshold)
+        reference_->p.z() = std::max(reference_->p.z(), z);
+    }
     // integral action: the reference moves by the remaining error (target relative to the object),
     // a bounded step per period, so it stops only when the object is where phase 1 wants it
     const RigidTransform<double> error = out.X_WO_target * now.X_WO.inverse();
@@ -294,19 +359,17 @@ class GraspController {
         detail::step_toward(*reference_, error * *reference_, options_.step_translation, options_.step_rotation);
     X_ref = detail::step_toward(now.X_WO, X_ref, options_.max_lead, options_.max_lead_rotation);
     reference_ = X_ref;
+    // ours: on the table no step goes down into it (phase 1 knows no table: with the object turned
+    // in the hand its pose fits the hand's contacts best a centimetre into the table top, and the
+    // arms pressed the over-shoulder club into it until it rolled)
+    if (now.touching.test(index_of(BodyPart::table))) X_ref.p.z() = std::max(X_ref.p.z(), now.X_WO.p.z());
     out.X_WO_step = X_ref;
-    KeyframeCostOptions o;
-    o.weights = options_.weights;
-    o.weights.object_position = o.weights.object_orientation = 0;
-    o.collisions = false;
-    Eigen::VectorXd q_ref = now.q;
-    for (Eigen::Index i : arm_indices_()) q_ref[i] = target.q[i];
-    targets.avoid_table = false;
-    KeyframeCost<R> p2(*robot_, *object_, q_ref, out.X_WO_step, targets, true, o);
-    const MinimizationResult r2 = optimizer_.minimize(p2, bounds, x0);
+    KeyframeCostWeights w2 = options_.weights;
+    w2.object_position = w2.object_orientation = 0;
+    detail::ControlCost<R> p2(*robot_, now.q, target, targets, {}, {}, out.X_WO_step, w2, options_.distance_smoothing);
+    const MinimizationResult r2 = detail::minimize_control_cost(optimizer_, p2, bounds, x0);
     out.phase2_cost = r2.cost;
-    out.q_servo = p2.configuration(r2.x).first;
-    for (Eigen::Index i : hand_indices_()) out.q_servo[i] = now.q[i];
+    out.q_servo = p2.configuration(r2.x);
     out.evaluations = r1.evaluations + r2.evaluations;
     world.set_joint_targets(out.q_servo);
     if (observer_) observer_(out);
@@ -322,10 +385,17 @@ class GraspController {
     SettleDetector settle(options_.settle);
     DriveResult out;
     const double t0 = world.time();
+    std::optional<double> last_held;  // when a robot part last touched the object
     while (true) {
       out.last = step(world, target);
       ++out.steps;
       out.evaluations += out.last.evaluations;
+      if (std::ranges::any_of(out.last.touching, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; }))
+        last_held = out.last.time;
+      else if (last_held && out.last.time - *last_held >= options_.drop_time) {
+        out.dropped = true;
+        break;
+      }
       world.step_to(world.time() + options_.period);
       const Eigen::VectorXd sat = world.servo_saturation();
       for (Eigen::Index i : arm_indices_()) out.max_saturation = std::max(out.max_saturation, sat[i]);

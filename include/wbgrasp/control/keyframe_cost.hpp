@@ -114,6 +114,16 @@ template <Scalar S>
   return std::abs(desired - current);
 }
 
+/// Term 4c smoothed (ours, for the grasp controller's least-squares phases): the pseudo-Huber
+/// function sqrt(e^2 + delta^2) - delta of e = desired - current, m: |e| - delta far from 0 (the
+/// thesis's linear term less a constant), e^2 / (2 delta) within delta of it, so that its residual
+/// sign(e) sqrt(...) is smooth and Gauss-Newton converges (|e| has no curvature to model).
+template <Scalar S>
+[[nodiscard]] S smoothed_contact_distance_cost(S desired, S current, S delta) {
+  const S e = desired - current;
+  return std::sqrt(e * e + delta * delta) - delta;
+}
+
 /// Term 5 for one colliding pair: (depth - allowed)^2 past `allowed` (m^2), 0 otherwise;
 /// allowed = max(limit, exempt_depth), exempt_depth a desired contact's depth (-desired distance).
 template <Scalar S>

@@ -1,6 +1,9 @@
 // wbgrasp::simbody, C++17 backend: CPodesStepper (cpodes_stepper.hpp).
 #include "cpodes_stepper.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -128,8 +131,13 @@ void CPodesStepper::advance(double t_report) {
   Real t_ret = t0;
   // with interpolation CPodes steps freely (step() interpolates back); without, it stops at t_report
   if (!settings_.interpolate) cpodes_->setStopTime(t_report);
-  const int result =
-      cpodes_->step(t_report, &t_ret, y_, ydot_, settings_.interpolate ? CPodes::OneStep : CPodes::OneStepTstop);
+  // CPodes' own test for a first step's report time within rounding of the start (|tout - t0| <
+  // 2 uround max(|t0|, |tout|)), made here so that CPodes does not print its error for it
+  const bool too_close =
+      t_report - t0 < 4 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(t_report));
+  const int result = too_close ? CPodes::TooClose
+                               : cpodes_->step(t_report, &t_ret, y_, ydot_,
+                                               settings_.interpolate ? CPodes::OneStep : CPodes::OneStepTstop);
   if (result == CPodes::TooClose) {
     // a report time within rounding of the present one: time advances, the state does not
     state_.updTime() = t_report;
