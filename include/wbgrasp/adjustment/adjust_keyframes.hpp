@@ -242,9 +242,9 @@ struct AdjustOptions {
   double table_height_after_hold = 0.01;  ///< m: the lowest point above the table after a table-avoiding hold
   double too_heavy_saturation = 0.98;     ///< servo saturation that reads as "at its effort"
   /// The static check agrees with a saturated hold when the object's and the arms' weight alone
-  /// take more than this share of an arm joint's effort at the keyframe: the rest is what the
-  /// servo's tracking and the squeeze friction needs are left (the two-hand carton at 6 kg needs
-  /// 92 % of the shoulder flexion's effort for gravity alone, and saturates; at 1 kg, 42 %)
+  /// take more than this share of an arm joint's effort at the keyframe: the rest is left for the
+  /// servo's tracking and the squeeze that friction needs (the two-hand carton at 6 kg needs 88 %
+  /// of the shoulder flexion's effort against gravity alone, and saturates; at 1 kg, 42 %)
   double too_heavy_static_share = 0.85;
   double unreachable_distance = 0.03;     ///< m
   double unresolved_depth = 0.005;        ///< m beyond a collision's allowance
