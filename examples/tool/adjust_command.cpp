@@ -144,8 +144,9 @@ std::string keyframe_line(std::size_t i, const KeyframeAdjustment& a) {
 std::optional<GraspSequence> sequence_or_report(AdjustCommandOptions& opt, int& rc) {
   if (!opt.object.empty()) {
     if (opt.stage_options_given) {
-      report("--template, --candidate, --database, --coefficients and --group-sets go with adjust OBJECT.json, "
-             "not with a sequence and --object");
+      report(
+          "--template, --candidate, --database, --coefficients and --group-sets go with adjust OBJECT.json, "
+          "not with a sequence and --object");
       rc = exit_bad_input;
       return std::nullopt;
     }

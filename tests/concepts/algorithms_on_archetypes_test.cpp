@@ -78,7 +78,8 @@ TEST_CASE("adapt_candidates and map_sequence run on the toy robot") {
   CHECK(mapped.keyframes.size() == templ.keyframes.size());
 }
 
-TEST_CASE("GraspController::drive runs on the toy robot: dropped 1 s after the last touch; never touched, not dropped") {
+TEST_CASE(
+    "GraspController::drive runs on the toy robot: dropped 1 s after the last touch; never touched, not dropped") {
   const archetype::ToyRobot robot(0);
   const PlacedObject box = place_on_table(io::read_object(data_dir() / "objects" / "box.json").value());
   Keyframe target;
@@ -90,21 +91,23 @@ TEST_CASE("GraspController::drive runs on the toy robot: dropped 1 s after the l
   GraspController controller(robot, box, LevenbergMarquardt(), o);
   CHECK(controller.options().drop_time == 1.0);
 
-  ReleasingWorld held(0.3);  // the hand lets go at 0.3 s
-  held.set_table(false);
-  held.set_gravity(false);
-  held.reset(target.q, box.X_WO());
-  const DriveResult d = controller.drive(held, target, 5.0);
+  // a drive in a toy world without table and gravity whose hand lets go at `release` s
+  const auto drive_releasing = [&](double release, double timeout) {
+    ReleasingWorld w(release);
+    w.set_table(false);
+    w.set_gravity(false);
+    w.reset(target.q, box.X_WO());
+    return controller.drive(w, target, timeout);
+  };
+
+  const DriveResult d = drive_releasing(0.3, 5.0);
   CHECK(d.dropped);
   CHECK_FALSE(d.settled);
-  // the last touch was sampled at 0.28 s (a 20 ms period): given up at the sample 1 s later (1.28 s, or 1.30 s by roundoff)
+  // the last touch was sampled at 0.28 s (a 20 ms period): given up at the sample 1 s later (1.28 s, or 1.30 s by
+  // roundoff)
   CHECK(d.time == doctest::Approx(1.29).epsilon(0.02));
 
-  ReleasingWorld never(0.0);  // nothing ever touches: no drop, the drive runs to its time-out
-  never.set_table(false);
-  never.set_gravity(false);
-  never.reset(target.q, box.X_WO());
-  const DriveResult n = controller.drive(never, target, 2.0);
+  const DriveResult n = drive_releasing(0.0, 2.0);  // nothing ever touches: no drop, the drive runs to its time-out
   CHECK_FALSE(n.dropped);
   CHECK_FALSE(n.settled);
   CHECK(n.time == doctest::Approx(2.0).epsilon(0.011));

@@ -67,9 +67,9 @@ TEST_CASE("ControlCost: residuals square to the value; phase 2's form is terms 1
   Eigen::VectorXd x = arm_vector(robot, k.q);
   for (double d : {0.0, 0.05, -0.1}) {
     Eigen::VectorXd xd = x;
-    xd[1] += d;       // right shoulder
-    xd[3] -= d / 2;   // right elbow
-    xd[9] += d / 3;   // a left-arm joint
+    xd[1] += d;      // right shoulder
+    xd[3] -= d / 2;  // right elbow
+    xd[9] += d / 3;  // a left-arm joint
     Eigen::VectorXd r(p2.residual_count());
     p2.residuals(xd, r);
     CHECK(r.squaredNorm() == doctest::Approx(p2(xd)).epsilon(1e-12));
@@ -103,8 +103,8 @@ TEST_CASE("ControlCost: Levenberg-Marquardt on phase 2 ends lower than L-BFGS's 
   NloptSettings ns{NloptAlgorithm::lbfgs, 300, 1e-6, 1e-10, 0, 0.1, FiniteDifference::forward};
   const MinimizationResult lb = NloptMinimizer(ns).minimize(p2, b, x0);
   MESSAGE("phase 2 from cost " << p2(x0) << ": LM " << lm.cost << " in " << lm.evaluations << " evaluations ("
-                               << std::string(lm.stop == MinimizationStop::converged ? "converged" : "budget") << "), L-BFGS "
-                               << lb.cost << " in " << lb.evaluations);
+                               << std::string(lm.stop == MinimizationStop::converged ? "converged" : "budget")
+                               << "), L-BFGS " << lb.cost << " in " << lb.evaluations);
   CHECK(lm.cost < p2(x0));
   CHECK(lm.cost <= lb.cost * (1 + 1e-9));
   CHECK(lm.evaluations < lb.evaluations);

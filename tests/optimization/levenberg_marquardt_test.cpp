@@ -109,7 +109,8 @@ TEST_CASE("LevenbergMarquardt: the budget, fixed variables, a NaN start and NaN 
     CHECK(r.cost <= 24.2 + 1e-12);  // never worse than the start's (4.4^2 + 2.2^2)
   }
   SUBCASE("a variable with equal bounds stays there and costs no probes") {
-    Linear f{Eigen::Matrix2d::Identity(), Eigen::Vector2d(3, 4), BoxBounds{Eigen::Vector2d(-5, 1), Eigen::Vector2d(5, 1)}};
+    Linear f{Eigen::Matrix2d::Identity(), Eigen::Vector2d(3, 4),
+             BoxBounds{Eigen::Vector2d(-5, 1), Eigen::Vector2d(5, 1)}};
     const MinimizationResult r = LevenbergMarquardt().minimize_residuals(f, f.bounds, Eigen::Vector2d(0, 1));
     CHECK(r.x[1] == 1.0);
     CHECK(r.x[0] == doctest::Approx(3).epsilon(1e-6));

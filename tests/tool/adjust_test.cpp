@@ -27,8 +27,8 @@ TEST_CASE("adjust: the palm-side template on its bottle is feasible and its file
   TempDir t;
   const fs::path out = t.path / "adjusted.json";
   const fs::path trace = t.path / "trace.jsonl";
-  const Run r =
-      run(t.path, {"adjust", palm_side, "--object", bottle, "--out", out.string(), "--json", "--trace", trace.string()});
+  const Run r = run(
+      t.path, {"adjust", palm_side, "--object", bottle, "--out", out.string(), "--json", "--trace", trace.string()});
   CAPTURE(r.err);
   REQUIRE(r.code == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);

@@ -213,11 +213,11 @@ struct GravityLoad {
 
 /// One control step of an adjustment, for a trace (AdjustOptions::trace).
 struct AdjustTraceStep {
-  int keyframe = 0;        ///< index in the sequence (the start is 0); 0 when adjust_keyframe runs alone
+  int keyframe = 0;  ///< index in the sequence (the start is 0); 0 when adjust_keyframe runs alone
   /// "drive" (7.2's first drive; iteration 1.. its retries from the held grasp), "contact"
   /// (7.2.2's drives), "hold" (7.3)
   std::string_view stage;
-  int iteration = 0;       ///< the loop's iteration (0 for the first drive)
+  int iteration = 0;  ///< the loop's iteration (0 for the first drive)
   const ControlStep& step;
 };
 
@@ -228,8 +228,8 @@ struct AdjustOptions {
   /// both phases of every control step; 200 evaluations is about 13 Jacobians (L-BFGS on forward
   /// differences with 300 never converged: see optimization/levenberg_marquardt.hpp)
   LevenbergMarquardtSettings controller_optimizer{};
-  double settle_timeout = 8.0;                             ///< s of simulated time a drive may take to settle
-  int contact_iterations = 4;                              ///< 7.2.2's loop
+  double settle_timeout = 8.0;  ///< s of simulated time a drive may take to settle
+  int contact_iterations = 4;   ///< 7.2.2's loop
   /// drives from the previous keyframe's held grasp run again after the first loses the object
   /// (deepened, at high force; adjust_keyframe)
   int drive_retries = 1;
@@ -246,8 +246,8 @@ struct AdjustOptions {
   /// servo's tracking and the squeeze that friction needs (the two-hand carton at 6 kg needs 88 %
   /// of the shoulder flexion's effort against gravity alone, and saturates; at 1 kg, 42 %)
   double too_heavy_static_share = 0.85;
-  double unreachable_distance = 0.03;     ///< m
-  double unresolved_depth = 0.005;        ///< m beyond a collision's allowance
+  double unreachable_distance = 0.03;  ///< m
+  double unresolved_depth = 0.005;     ///< m beyond a collision's allowance
   /// The first keyframe with contact has its contacts moved onto the object at rest
   /// (detail::reanchor_contacts) when its recorded object pose is farther than this from the
   /// resting pose (below, the recording's own contacts stand: over-shoulder's club had moved 30 mm
@@ -579,10 +579,10 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     for (Side sd : both_sides)
       for (Eigen::Index i : robot.arm_q_indices(sd))
         if (std::abs(tau[i]) > opt.too_heavy_static_share * robot.efforts()[i])
-          return finish(AdjustFailure::too_heavy,
-                        noting("joint " + robot.link(robot.joint_of_q(i)).name + " needs " +
-                               std::to_string(std::abs(tau[i])) + " N m against gravity alone, its effort is " +
-                               std::to_string(robot.efforts()[i]) + " N m"));
+          return finish(
+              AdjustFailure::too_heavy,
+              noting("joint " + robot.link(robot.joint_of_q(i)).name + " needs " + std::to_string(std::abs(tau[i])) +
+                     " N m against gravity alone, its effort is " + std::to_string(robot.efforts()[i]) + " N m"));
   }
   if (low)
     return finish(AdjustFailure::on_table, noting("the object's lowest point is " + std::to_string(out.hold_height) +

@@ -76,7 +76,7 @@ struct GraspControllerOptions {
   /// s: drive() gives up as `dropped` when robot parts touched the object and then none has for
   /// this long (the object has left the hands; waiting for the time-out would not bring it back)
   double drop_time = 1.0;
-  SettleTolerances settle{};        ///< when drive() calls the scene settled
+  SettleTolerances settle{};  ///< when drive() calls the scene settled
 };
 
 /// What one control step did.
@@ -160,10 +160,10 @@ class ControlCost {
   void residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     const RigidTransform<double> X = object_pose(x);  // forward kinematics done
     Eigen::Index i = 0;
-    const double s_arm = std::sqrt(w_.arm), s_p = std::sqrt(w_.object_position),
-                 s_o = std::sqrt(w_.object_orientation), s_cp = std::sqrt(w_.contact_position),
-                 s_co = std::sqrt(w_.contact_orientation);
-    for (std::size_t k = 0; k < arm_.size(); ++k) r[i++] = s_arm * (x[static_cast<Eigen::Index>(k)] - q_target_[arm_[k]]);
+    const double s_arm = std::sqrt(w_.arm), s_p = std::sqrt(w_.object_position), s_o = std::sqrt(w_.object_orientation),
+                 s_cp = std::sqrt(w_.contact_position), s_co = std::sqrt(w_.contact_orientation);
+    for (std::size_t k = 0; k < arm_.size(); ++k)
+      r[i++] = s_arm * (x[static_cast<Eigen::Index>(k)] - q_target_[arm_[k]]);
     r.segment<3>(i) = s_p * (X.p - X_target_.p);
     i += 3;
     const Mat3<double> dR = X.R - X_target_.R;

@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -43,11 +44,11 @@ namespace wbgrasp {
 
 /// Settings of LevenbergMarquardt. A tolerance <= 0 is disabled.
 struct LevenbergMarquardtSettings {
-  int max_evaluations = 200;       ///< residual evaluations, FD probes included
-  double ftol_rel = 1e-6;          ///< stop when an accepted step lowers the cost by less than this, relatively
-  double xtol_rel = 1e-7;          ///< stop when a step moves every x_i by less than this relatively (absolutely near 0)
-  double gtol = 1e-10;             ///< stop when the projected gradient's largest entry is below this
-  double initial_lambda = 1e-3;    ///< the damping's start, relative to diag(J^T J)
+  int max_evaluations = 200;     ///< residual evaluations, FD probes included
+  double ftol_rel = 1e-6;        ///< stop when an accepted step lowers the cost by less than this, relatively
+  double xtol_rel = 1e-7;        ///< stop when a step moves every x_i by less than this relatively (absolutely near 0)
+  double gtol = 1e-10;           ///< stop when the projected gradient's largest entry is below this
+  double initial_lambda = 1e-3;  ///< the damping's start, relative to diag(J^T J)
   double fd_relative_step = 1e-7;  ///< h_i = max(fd_relative_step |x_i|, fd_absolute_step)
   double fd_absolute_step = 1e-7;
 };
@@ -100,83 +101,16 @@ class LevenbergMarquardt {
         out.stop = MinimizationStop::max_evaluations;
         break;
       }
-      // 1. the Jacobian
-      J.setZero();
-      for (Eigen::Index i : free) {
-        const double xi = x[i];
-        double h = std::max(s_.fd_relative_step * std::abs(xi), s_.fd_absolute_step);
-        h = std::min(h, (b.upper[i] - b.lower[i]) / 2);
-        const double x1 = xi + h <= b.upper[i] ? xi + h : xi - h;
-        x[i] = x1;
-        cost_of(x, r_try);
-        x[i] = xi;
-        J.col(i) = (r_try - r) / (x1 - xi);
-      }
-      // 2. the active set
-      const Eigen::VectorXd g = J.transpose() * r;
-      std::vector<Eigen::Index> act;
-      double gmax = 0;
-      for (Eigen::Index i : free) {
-        const bool pinned = (x[i] <= b.lower[i] && g[i] > 0) || (x[i] >= b.upper[i] && g[i] < 0);
-        if (pinned) continue;
-        act.push_back(i);
-        gmax = std::max(gmax, std::abs(g[i]));
-      }
-      if (act.empty() || gmax < s_.gtol) {
+      jacobian(cost_of, b, free, x, r, J, r_try);
+      const Model model = gauss_newton_model(J, r, x, b, free);
+      if (model.active.empty() || model.gmax < s_.gtol) {
         out.stop = MinimizationStop::converged;
         break;
       }
-      const auto k = static_cast<Eigen::Index>(act.size());
-      Eigen::MatrixXd A(k, k);
-      Eigen::VectorXd ga(k);
-      for (Eigen::Index a = 0; a < k; ++a) {
-        ga[a] = g[act[static_cast<std::size_t>(a)]];
-        for (Eigen::Index c = 0; c < k; ++c)
-          A(a, c) = J.col(act[static_cast<std::size_t>(a)]).dot(J.col(act[static_cast<std::size_t>(c)]));
+      if (const auto stop = damped_step(cost_of, model, b, x, r, cost, lambda, out.evaluations, r_try)) {
+        out.stop = *stop;
+        break;
       }
-      Eigen::VectorXd D = A.diagonal();
-      const double floor = std::max(1e-9 * D.maxCoeff(), 1e-300);
-      D = D.cwiseMax(floor);
-      // 3-4. damped steps until one lowers the cost
-      bool accepted = false, done = false;
-      while (!accepted) {
-        if (lambda > 1e12 || out.evaluations >= s_.max_evaluations) {
-          done = true;
-          out.stop = lambda > 1e12 ? MinimizationStop::converged : MinimizationStop::max_evaluations;
-          break;
-        }
-        Eigen::MatrixXd M = A;
-        M.diagonal() += lambda * D;
-        const Eigen::VectorXd d = M.ldlt().solve(-ga);
-        Eigen::VectorXd x_try = x;
-        bool moved = false;
-        for (Eigen::Index a = 0; a < k; ++a) {
-          const Eigen::Index i = act[static_cast<std::size_t>(a)];
-          x_try[i] = std::clamp(x[i] + d[a], b.lower[i], b.upper[i]);
-          if (std::abs(x_try[i] - x[i]) > s_.xtol_rel * std::max(std::abs(x[i]), 1.0)) moved = true;
-        }
-        if (!moved) {
-          done = true;
-          out.stop = MinimizationStop::converged;
-          break;
-        }
-        const double c = cost_of(x_try, r_try);
-        if (c < cost) {
-          const double drop = cost - c;
-          x = x_try;
-          r = r_try;
-          cost = c;
-          lambda = std::max(lambda / 3, 1e-12);
-          accepted = true;
-          if (drop < s_.ftol_rel * std::max(cost, 1e-300)) {
-            done = true;
-            out.stop = MinimizationStop::converged;
-          }
-        } else {
-          lambda *= 4;
-        }
-      }
-      if (done) break;
     }
     out.x = x;
     out.cost = cost;
@@ -184,6 +118,92 @@ class LevenbergMarquardt {
   }
 
  private:
+  /// The Gauss-Newton model over the active variables (step 2 of the file comment).
+  struct Model {
+    std::vector<Eigen::Index> active;  ///< the free variables not pinned at a bound
+    Eigen::MatrixXd A;                 ///< J^T J over them
+    Eigen::VectorXd g;                 ///< J^T r over them
+    Eigen::VectorXd D;                 ///< diag(A), floored (the damping's scale)
+    double gmax = 0;                   ///< the largest |g|
+  };
+
+  /// Step 1: J by forward differences at x (residuals r), backward at the upper bound.
+  template <class Eval>
+  void jacobian(Eval& cost_of, const BoxBounds& b, const std::vector<Eigen::Index>& free, Eigen::VectorXd& x,
+                const Eigen::VectorXd& r, Eigen::MatrixXd& J, Eigen::VectorXd& scratch) const {
+    J.setZero();
+    for (Eigen::Index i : free) {
+      const double xi = x[i];
+      double h = std::max(s_.fd_relative_step * std::abs(xi), s_.fd_absolute_step);
+      h = std::min(h, (b.upper[i] - b.lower[i]) / 2);
+      const double x1 = xi + h <= b.upper[i] ? xi + h : xi - h;
+      x[i] = x1;
+      cost_of(x, scratch);
+      x[i] = xi;
+      J.col(i) = (scratch - r) / (x1 - xi);
+    }
+  }
+
+  /// Step 2: the active set and the normal equations over it.
+  [[nodiscard]] static Model gauss_newton_model(const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
+                                                const Eigen::VectorXd& x, const BoxBounds& b,
+                                                const std::vector<Eigen::Index>& free) {
+    const Eigen::VectorXd g = J.transpose() * r;
+    Model m;
+    for (Eigen::Index i : free) {
+      const bool pinned = (x[i] <= b.lower[i] && g[i] > 0) || (x[i] >= b.upper[i] && g[i] < 0);
+      if (pinned) continue;
+      m.active.push_back(i);
+      m.gmax = std::max(m.gmax, std::abs(g[i]));
+    }
+    const auto k = static_cast<Eigen::Index>(m.active.size());
+    m.A.resize(k, k);
+    m.g.resize(k);
+    for (Eigen::Index a = 0; a < k; ++a) {
+      const Eigen::Index i = m.active[static_cast<std::size_t>(a)];
+      m.g[a] = g[i];
+      for (Eigen::Index c = 0; c < k; ++c) m.A(a, c) = J.col(i).dot(J.col(m.active[static_cast<std::size_t>(c)]));
+    }
+    m.D = m.A.diagonal();
+    if (k > 0) m.D = m.D.cwiseMax(std::max(1e-9 * m.D.maxCoeff(), 1e-300));
+    return m;
+  }
+
+  /// Steps 3-4: damped steps until one lowers the cost (x, r, cost and lambda updated); the stop
+  /// when the minimisation ends here, nullopt to go on with a new Jacobian.
+  template <class Eval>
+  std::optional<MinimizationStop> damped_step(Eval& cost_of, const Model& m, const BoxBounds& b, Eigen::VectorXd& x,
+                                              Eigen::VectorXd& r, double& cost, double& lambda, const int& evaluations,
+                                              Eigen::VectorXd& r_try) const {
+    while (true) {
+      if (lambda > 1e12) return MinimizationStop::converged;
+      if (evaluations >= s_.max_evaluations) return MinimizationStop::max_evaluations;
+      Eigen::MatrixXd M = m.A;
+      M.diagonal() += lambda * m.D;
+      const Eigen::VectorXd d = M.ldlt().solve(-m.g);
+      Eigen::VectorXd x_try = x;
+      bool moved = false;
+      for (std::size_t a = 0; a < m.active.size(); ++a) {
+        const Eigen::Index i = m.active[a];
+        x_try[i] = std::clamp(x[i] + d[static_cast<Eigen::Index>(a)], b.lower[i], b.upper[i]);
+        if (std::abs(x_try[i] - x[i]) > s_.xtol_rel * std::max(std::abs(x[i]), 1.0)) moved = true;
+      }
+      if (!moved) return MinimizationStop::converged;
+      const double c = cost_of(x_try, r_try);
+      if (!(c < cost)) {
+        lambda *= 4;
+        continue;
+      }
+      const double drop = cost - c;
+      x = x_try;
+      r = r_try;
+      cost = c;
+      lambda = std::max(lambda / 3, 1e-12);
+      if (drop < s_.ftol_rel * std::max(cost, 1e-300)) return MinimizationStop::converged;
+      return std::nullopt;
+    }
+  }
+
   LevenbergMarquardtSettings s_;
 };
 
