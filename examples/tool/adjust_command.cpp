@@ -1,7 +1,8 @@
 // wbgrasp adjust: keyframe adjustment (thesis ch. 7) of a mapped grasp sequence.
 //
 //   wbgrasp adjust SEQUENCE.json --object OBJECT.json [--out ADJUSTED.json] [--json]
-//                  [--trace TRACE.jsonl] [--robot R.json|R.urdf] [--robot-sidecar FILE]
+//                  [--trace TRACE.jsonl] [--force trials|low|high] [--robot R.json|R.urdf]
+//                  [--robot-sidecar FILE]
 //   wbgrasp adjust OBJECT.json [--template ID] [--candidate K] [--database FILE]
 //                  [--coefficients FILE] [--group-sets R] [--out ...] [--json] [--trace ...]
 //
@@ -16,9 +17,11 @@
 // --out writes the adjusted sequence (a grasp-sequence file with each contact's desired distance,
 // each keyframe's controlling parts and table flag, the report in its provenance), atomically, and
 // only when every keyframe is feasible. --trace writes one JSON line per control step (keyframe,
-// stage, iteration, time, object position, touching and controlling parts, both phases' costs and
-// object poses, the most saturated arm joint), atomically, feasible or not. Exit 0 feasible, 1 infeasible (the reason
-// on stderr too), 2 bad input.
+// stage, iteration, time, the object's pose, touching and controlling parts, both phases' costs and
+// object poses, the most saturated arm joint, and every contact of the object: link, force, depth,
+// point and normal), atomically, feasible or not. By default the sequence is adjusted with the
+// hands at low force and, if that fails in the simulation, again at high (AdjustOptions::force);
+// --force low|high runs that trial alone. Exit 0 feasible, 1 infeasible (the reason on stderr too), 2 bad input.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -51,6 +54,7 @@ struct AdjustCommandOptions {
   std::string adapted;  ///< the convenience form: where the mapped sequence came from (its provenance)
   std::string out;
   std::string trace;
+  std::string force = "trials";  ///< the hands' force level (AdjustOptions::force)
   bool json = false;
 };
 
@@ -98,21 +102,29 @@ Json keyframe_json(const KeyframeAdjustment& a) {
               {"wall_seconds", a.wall_seconds}};
 }
 
+Json quaternion_json(const Mat3<double>& R) {
+  const Eigen::Quaterniond q(R);
+  return Json::array({q.w(), q.x(), q.y(), q.z()});
+}
+
 /// One control step as a line of the trace file.
-std::string trace_line(const RobotModel& robot, const AdjustTraceStep& t) {
+/// With the world, the object's contacts now: the link (or the table) each touches, its normal
+/// force, depth, point on the object (object frame) and normal (world).
+std::string trace_line(const RobotModel& robot, const AdjustTraceStep& t, const simbody::RobotWorld* world) {
   const ControlStep& c = t.step;
   Eigen::Index worst = -1;
   for (Side sd : both_sides)
     for (Eigen::Index i : robot.arm_q_indices(sd))
       if (worst < 0 || c.saturation[i] > c.saturation[worst]) worst = i;
-  const Eigen::Quaterniond q(c.X_WO.R);
   Json j{{"keyframe", t.keyframe},
+         {"force", name_of(t.force)},
          {"stage", t.stage},
          {"iteration", t.iteration},
          {"time", c.time},
          {"object_position", json_vec(c.X_WO.p)},
-         {"object_quaternion", Json::array({q.w(), q.x(), q.y(), q.z()})},
+         {"object_quaternion", quaternion_json(c.X_WO.R)},
          {"target_position", json_vec(c.X_WO_target.p)},
+         {"target_quaternion", quaternion_json(c.X_WO_target.R)},
          {"step_position", json_vec(c.X_WO_step.p)},
          {"touching", parts_json(c.touching)},
          {"controlling", parts_json(c.controlling)},
@@ -121,7 +133,42 @@ std::string trace_line(const RobotModel& robot, const AdjustTraceStep& t) {
          {"evaluations", c.evaluations}};
   if (worst >= 0)
     j["max_saturation"] = {{"joint", robot.link(robot.joint_of_q(worst)).name}, {"value", c.saturation[worst]}};
+  if (world) {
+    Json contacts = Json::array();
+    for (const simbody::PartContact& pc : world->contacts())
+      contacts.push_back({{"link", pc.link < 0 ? std::string("table") : robot.link(pc.link).name},
+                          {"force", pc.force},
+                          {"depth", pc.depth},
+                          {"p_O", json_vec(pc.p_O)},
+                          {"n_W", json_vec(pc.n_W)}});
+    j["contacts"] = std::move(contacts);
+  }
   return j.dump() + "\n";
+}
+
+Json trials_json(std::span<const AdjustTrial> trials) {
+  Json j = Json::array();
+  for (const AdjustTrial& t : trials) {
+    Json r{{"force", name_of(t.force)},
+           {"feasible", t.failure == AdjustFailure::none},
+           {"reason", name_of(t.failure)},
+           {"simulated_seconds", t.simulated_seconds},
+           {"wall_seconds", t.wall_seconds}};
+    if (t.failed_keyframe >= 0) {
+      r["failed_keyframe"] = t.failed_keyframe + 1;
+      r["detail"] = t.detail;
+    }
+    j.push_back(std::move(r));
+  }
+  return j;
+}
+
+std::string trial_line(const AdjustTrial& t) {
+  return "trial at " + std::string(name_of(t.force)) + " force: " +
+         (t.failure == AdjustFailure::none
+              ? std::string("feasible")
+              : std::string(name_of(t.failure)) + " at keyframe " + std::to_string(t.failed_keyframe + 1)) +
+         "; " + num(t.simulated_seconds) + " s simulated, " + num(t.wall_seconds) + " s wall";
 }
 
 std::string keyframe_line(std::size_t i, const KeyframeAdjustment& a) {
@@ -188,7 +235,9 @@ int run_adjust(AdjustCommandOptions opt) {
   SequenceAdjustment a;
   std::string trace;
   AdjustOptions adjust;
-  if (!opt.trace.empty()) adjust.trace = [&](const AdjustTraceStep& t) { trace += trace_line(*robot, t); };
+  if (opt.force != "trials") adjust.force = opt.force == "high" ? GraspForce::high : GraspForce::low;
+  const simbody::RobotWorld* traced = nullptr;
+  if (!opt.trace.empty()) adjust.trace = [&](const AdjustTraceStep& t) { trace += trace_line(*robot, t, traced); };
   auto write_trace = [&] {
     if (opt.trace.empty()) return true;
     if (auto w = io::write_file_atomically(opt.trace, trace); !w) {
@@ -197,9 +246,12 @@ int run_adjust(AdjustCommandOptions opt) {
     }
     return true;
   };
+  simbody::SimulationStatistics integrator{};
   try {
     simbody::RobotWorld world(*robot, placed);
+    traced = &world;
     a = adjust_sequence(world, *robot, placed, *seq, adjust);
+    integrator = world.simulation().statistics();
   } catch (const simbody::SimulationFailure& e) {
     report(opt.sequence + ": the simulation failed at " + num(e.time()) + " s: " + e.why());
     write_trace();
@@ -209,6 +261,7 @@ int run_adjust(AdjustCommandOptions opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::string lines;
+  for (const AdjustTrial& t : a.trials) lines += trial_line(t) + "\n";
   for (std::size_t i = 0; i < a.keyframes.size(); ++i) lines += keyframe_line(i, a.keyframes[i]) + "\n";
   if (a.feasible() && !opt.out.empty()) {
     GraspSequence out = a.sequence;
@@ -235,6 +288,14 @@ int run_adjust(AdjustCommandOptions opt) {
            {"reason", name_of(a.failure)},
            {"keyframes", ks},
            {"adjusted_keyframes", a.feasible() ? static_cast<int>(a.sequence.keyframes.size()) - 1 : 0},
+           {"trials", trials_json(a.trials)},
+           {"integrator",
+            {{"steps", integrator.steps},
+             {"realizations", integrator.realizations},
+             {"error_test_failures", integrator.error_test_failures},
+             {"convergence_failures", integrator.convergence_failures},
+             {"jacobians", integrator.jacobians},
+             {"restarts", integrator.restarts}}},
            {"wall_seconds", wall}};
     if (a.feasible() && !opt.out.empty()) j["out"] = opt.out;
     std::cout << j.dump(2) << "\n";
@@ -273,6 +334,12 @@ void add_adjust_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--out", opt->out, "Write the adjusted sequence here (only when feasible)")
       ->type_name("ADJUSTED.json");
   cmd->add_option("--trace", opt->trace, "Write every control step as a line of JSON here")->type_name("TRACE.jsonl");
+  cmd->add_option("--force", opt->force,
+                  "The grasping hands' force level: trials (the default: the whole sequence at low, then at high "
+                  "if the grasp failed in the simulation, as execution's two trials), low or high (that trial "
+                  "alone)")
+      ->check(CLI::IsMember({"trials", "low", "high"}))
+      ->type_name("trials|low|high");
   cmd->add_flag("--json", opt->json, "Print the report as JSON");
   add_robot_options(cmd, opt->robot, opt->robot_sidecar);
   cmd->callback([opt, cmd, &action] {

@@ -177,6 +177,13 @@ void print_record_json(const RecordArgs& a, const Recording& rec, const simbody:
   Json cands = Json::array();
   for (const PartChange& e : r.candidates) cands.push_back(event_text(e));
   j["candidate_events"] = cands;
+  Json held = Json::array();  // what holds the object at the end: link, force, point, normal
+  for (const simbody::PartContact& c : world.contacts())
+    held.push_back({{"link", c.link < 0 ? std::string("table") : world.robot().link(c.link).name},
+                    {"force_n", c.force},
+                    {"p_O", Json::array({c.p_O.x(), c.p_O.y(), c.p_O.z()})},
+                    {"n_W", Json::array({c.n_W.x(), c.n_W.y(), c.n_W.z()})}});
+  j["end_contacts"] = std::move(held);
   j["worst_palm_ik_error_m"] = r.worst_palm_error;
   j["worst_elbow_ik_error_m"] = r.worst_elbow_error;
   j["simulated_seconds"] = simulated;

@@ -172,7 +172,7 @@ class Session {
 };
 
 std::string hand_text(const HandCommand& h) {
-  return std::string(name_of(h.preshape)) + (h.grasp ? " GRASPING " : " open ") + std::string(io::name_of(h.force));
+  return std::string(name_of(h.preshape)) + (h.grasp ? " GRASPING " : " open ") + std::string(name_of(h.force));
 }
 
 std::string cm(double m) {

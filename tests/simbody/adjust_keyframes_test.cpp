@@ -16,12 +16,12 @@ using namespace wbgrasp;
 namespace {
 const std::string templates = std::string(WBGRASP_SOURCE_DIR) + "/examples/data/templates/";
 
-SequenceAdjustment adjust_template(const std::string& name) {
+SequenceAdjustment adjust_template(const std::string& name, const AdjustOptions& options = {}) {
   const RobotModel& robot = test::humanoid();
   const GraspSequence s = io::read_sequence(templates + name + ".sequence.json").value();
   const PlacedObject object = place_on_table(s.object);
   simbody::RobotWorld world(robot, object);
-  SequenceAdjustment a = adjust_sequence(world, robot, object, s);
+  SequenceAdjustment a = adjust_sequence(world, robot, object, s, options);
   for (std::size_t i = 0; i < a.keyframes.size(); ++i) {
     const KeyframeAdjustment& k = a.keyframes[i];
     std::string methods;
@@ -38,10 +38,12 @@ SequenceAdjustment adjust_template(const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("adjust_sequence: the two-hand template on its own carton is feasible with 2 keyframes, held off the table" *
-          doctest::test_suite("physics-long")) {
+TEST_CASE(
+    "adjust_sequence: the two-hand template on its own carton is feasible with 2 keyframes and held off the table" *
+    doctest::test_suite("physics-long")) {
   const SequenceAdjustment a = adjust_template("5-two-hand");
   CHECK(a.feasible());
+  CHECK(a.trials.size() == 1);  // feasible at low force: no high trial
   REQUIRE(a.sequence.keyframes.size() == 3);
   const KeyframeAdjustment& end = a.keyframes.back();
   CHECK(end.keyframe.kind == KeyframeKind::end);
@@ -51,10 +53,27 @@ TEST_CASE("adjust_sequence: the two-hand template on its own carton is feasible 
   CHECK(end.keyframe.X_WO.p.z() > a.sequence.keyframes[1].X_WO.p.z() + 0.05);
 }
 
-// The first done-when of issue 14, not met yet (templates 1, 2, 4 and 5 pass; 3, 6 and 7 stop: the
-// palm-top jar tips out of its grip in the lift, the club does not reach the shoulder, the sign
-// slips from the hand): may_fail keeps `make test-all` green while it is open; its messages say
-// where each template stops. Remove may_fail when it passes.
+// AdjustOptions::force: by default the trials of 9.3, low force and then high. At low force the
+// palm presses the jar onto the table while the fingers barely touch its side, and the jar stays on
+// the table when the hand lifts; at high the thumb's base presses its side and the lift holds.
+TEST_CASE("adjust_sequence: the palm-top jar stays on the table in the low-force trial and lifts in the high one" *
+          doctest::test_suite("physics-long")) {
+  const SequenceAdjustment a = adjust_template("3-palm-top");
+  REQUIRE(a.trials.size() == 2);
+  CHECK(a.trials[0].force == GraspForce::low);
+  CHECK(a.trials[0].failure == AdjustFailure::on_table);
+  CHECK(a.trials[0].failed_keyframe == 1);
+  CHECK(a.trials[1].force == GraspForce::high);
+  CHECK(a.feasible());
+  REQUIRE(a.sequence.keyframes.size() == 3);
+  CHECK(a.keyframes.back().hold_height > AdjustOptions{}.table_height_after_hold);
+  CHECK(a.sequence.keyframes.back().hands[index_of(Side::right)].force == GraspForce::high);
+}
+
+// The first done-when of issue 14, not met yet (templates 1, 3, 4 and 5 pass; 2, 6 and 7 stop: the
+// marker tips in the fingertip grip of its contact keyframe, the club does not reach the shoulder,
+// the sign is not lifted off the table): may_fail keeps `make test-all` green while it is open; its
+// messages say where each template stops. Remove may_fail when it passes.
 TEST_CASE("adjust_sequence: every template on its own object is feasible with the thesis's keyframe counts" *
           doctest::test_suite("slow") * doctest::may_fail()) {
   const std::vector<std::pair<std::string, std::size_t>> expected{

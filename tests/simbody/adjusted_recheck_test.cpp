@@ -35,7 +35,7 @@ TEST_CASE("adjusted templates: every keyframe reset in a fresh world where it wa
   for (const auto& e : fs::directory_iterator(fs::path(WBGRASP_SOURCE_DIR) / "examples" / "data" / "adjusted"))
     if (e.path().extension() == ".json") files.push_back(e.path());
   std::ranges::sort(files);
-  REQUIRE(files.size() >= 3);
+  REQUIRE(files.size() >= 4);
   int keyframes = 0;
   for (const fs::path& f : files) {
     const GraspSequence s = io::read_sequence(f).value();

@@ -37,7 +37,9 @@
 //                            unresolved_depth beyond its allowance;
 //   controller_did_not_settle the first drive did not settle within settle_timeout, and the hold
 //                            then found the object moving (every robot part still touching);
-//   contacts_not_made        7.2.2 ran out of iterations;
+//   contacts_not_made        7.2.2 ran out of iterations, or the object was knocked away (no robot
+//                            part touches it and it lies farther than knocked_away_distance from
+//                            the keyframe's object pose);
 //   slipped                  7.3 ran out of iterations;
 //   on_table                 7.3 ran out with the object back on the table (or lower than the
 //                            height) in a keyframe that avoids the table;
@@ -55,7 +57,9 @@
 // 9.2.3); after
 // the keyframe where the object leaves the table, when the next keyframe is not the last, a copy
 // of it as a table-depart keyframe that must hold the object off the table (7.5). The first
-// failure ends the sequence: the grasp is infeasible with that keyframe's reason.
+// failure ends the trial. Trials (ours, as execution's of 9.3): the whole sequence with the hands
+// at low force, then, when that failed in the simulation, again at high (AdjustOptions::force); the
+// grasp is infeasible with the last trial's failing keyframe and reason.
 //
 // Every threshold is a field of AdjustOptions (the thesis gives none); the defaults were chosen on
 // the templates and the training objects.
@@ -219,6 +223,7 @@ struct AdjustTraceStep {
   std::string_view stage;
   int iteration = 0;  ///< the loop's iteration (0 for the first drive)
   const ControlStep& step;
+  GraspForce force = GraspForce::low;  ///< the trial's force level (adjust_sequence)
 };
 
 /// Settings of keyframe adjustment (ours; the thesis gives none).
@@ -255,7 +260,18 @@ struct AdjustOptions {
   /// degrees; the others under 8 mm and 2 degrees)
   double reanchor_distance = 0.01;                        ///< m
   double reanchor_rotation = 5 * std::numbers::pi / 180;  ///< rad
-  GraspForce force = GraspForce::low;                 ///< the hands' level at the start of the hold (raised on slip)
+  /// The grasping hands' force level from the first drive on (within a trial, a slip or a drop
+  /// raises it to high). nullopt: adjust_sequence runs execution's two trials (9.3), the whole
+  /// sequence at low and, when that fails in the simulation, again at high; a level: that trial
+  /// alone. Ours: the thesis does not say which level adjustment uses. Neither level suits every
+  /// grasp: at low the palm-top jar's thumb base never reaches the jar's side (1 N per finger) and
+  /// the jar stays on the table when the hand lifts; at high (3 N) the palm-side bottle is pushed
+  /// over while the hand closes, and the grip on it forms only at low.
+  std::optional<GraspForce> force;
+  /// m: the 7.2.2 loop gives up (contacts_not_made) when no robot part touches the object and it
+  /// lies farther than this from the keyframe's object pose: it was knocked away (the palm-side
+  /// bottle, pushed over at high force, rolled on for 30 s of contact drives)
+  double knocked_away_distance = 0.05;
   std::function<void(const AdjustTraceStep&)> trace;  ///< called every control step when set
 };
 
@@ -484,6 +500,15 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     std::vector<BodyPart> missing;
     for (BodyPart p : out.desired) (detail::contains(touching, p) ? out.made : missing).push_back(p);
     if (missing.empty()) break;
+    const bool robot_touches =
+        std::ranges::any_of(touching, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; });
+    if (!robot_touches && (s.X_WO.p - k.X_WO.p).norm() > opt.knocked_away_distance) {
+      out.simulated_seconds = elapsed();
+      return finish(AdjustFailure::contacts_not_made,
+                    noting("the object was knocked away: no robot part touches it, " +
+                           std::to_string((s.X_WO.p - k.X_WO.p).norm()) + " m from the keyframe's pose after " +
+                           std::to_string(out.contact_iterations) + " deepenings"));
+    }
     if (out.contact_iterations >= opt.contact_iterations) {
       out.simulated_seconds = elapsed();
       std::string names;
@@ -595,12 +620,23 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
                        " rad" + (names.empty() ? std::string() : ", let go: " + names)));
 }
 
+/// One trial of a sequence's adjustment at one force level (AdjustOptions::force).
+struct AdjustTrial {
+  GraspForce force = GraspForce::low;
+  AdjustFailure failure = AdjustFailure::none;
+  int failed_keyframe = -1;  ///< index among the trial's adjusted keyframes (the start not included)
+  std::string detail;        ///< the failing keyframe's
+  double simulated_seconds = 0, wall_seconds = 0;
+};
+
 /// The adjustment of a whole sequence.
 struct SequenceAdjustment {
   GraspSequence sequence;                     ///< the adjusted sequence (up to the failing keyframe)
   std::vector<KeyframeAdjustment> keyframes;  ///< per adjusted keyframe (the start not included)
   AdjustFailure failure = AdjustFailure::none;
   int failed_keyframe = -1;  ///< index in `keyframes` of the failure
+  /// every trial run, in order; the last is the one reported above
+  std::vector<AdjustTrial> trials;
   [[nodiscard]] bool feasible() const { return failure == AdjustFailure::none; }
 };
 
@@ -609,10 +645,12 @@ struct SequenceAdjustment {
   return std::ranges::any_of(k.events, [](const PartChange& e) { return e.part == BodyPart::table && !e.gained; });
 }
 
-/// Adjusts every keyframe of a mapped sequence in turn (file comment).
+namespace detail {
+
+/// One trial of adjust_sequence: every keyframe in turn at opt.force's level.
 template <World W>
-SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const PlacedObject& object,
-                                   const GraspSequence& mapped, const AdjustOptions& opt = {}) {
+SequenceAdjustment adjust_sequence_trial(W& world, const RobotModel& robot, const PlacedObject& object,
+                                         const GraspSequence& mapped, const AdjustOptions& opt) {
   SequenceAdjustment out;
   out.sequence = mapped;
   out.sequence.keyframes.clear();
@@ -640,7 +678,7 @@ SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const Plac
     AdjustOptions o = opt;
     if (opt.trace)
       o.trace = [&, index = static_cast<int>(i) + 1](const AdjustTraceStep& t) {
-        opt.trace(AdjustTraceStep{index, t.stage, t.iteration, t.step});
+        opt.trace(AdjustTraceStep{index, t.stage, t.iteration, t.step, opt.force.value_or(GraspForce::high)});
       };
     KeyframeAdjustment a =
         adjust_keyframe(world, robot, object, k, fix, object.X_WO(), o, held ? &*held : nullptr, &next);
@@ -665,6 +703,41 @@ SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const Plac
       queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(i) + 1, depart);
     }
   }
+  return out;
+}
+
+/// Whether a failure came from the simulation, where the hands' force level can change it (not
+/// the minimisation's unreachable and unresolved_penetration, nor too_heavy: the arm's effort)
+[[nodiscard]] constexpr bool force_may_help(AdjustFailure f) {
+  return f == AdjustFailure::controller_did_not_settle || f == AdjustFailure::contacts_not_made ||
+         f == AdjustFailure::slipped || f == AdjustFailure::on_table;
+}
+
+}  // namespace detail
+
+/// Adjusts every keyframe of a mapped sequence in turn (file comment), in the trials of
+/// AdjustOptions::force: by default the whole sequence at low force and, when that failed in the
+/// simulation (detail::force_may_help), again at high, as execution's two trials (9.3).
+template <World W>
+SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const PlacedObject& object,
+                                   const GraspSequence& mapped, const AdjustOptions& opt = {}) {
+  std::vector<GraspForce> levels{GraspForce::low, GraspForce::high};
+  if (opt.force) levels = {*opt.force};
+  SequenceAdjustment out;
+  std::vector<AdjustTrial> trials;
+  for (GraspForce level : levels) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    AdjustOptions o = opt;
+    o.force = level;
+    out = detail::adjust_sequence_trial(world, robot, object, mapped, o);
+    AdjustTrial t{level, out.failure, out.failed_keyframe};
+    if (!out.feasible()) t.detail = out.keyframes[static_cast<std::size_t>(out.failed_keyframe)].detail;
+    for (const KeyframeAdjustment& k : out.keyframes) t.simulated_seconds += k.simulated_seconds;
+    t.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    trials.push_back(std::move(t));
+    if (out.feasible() || !detail::force_may_help(out.failure)) break;
+  }
+  out.trials = std::move(trials);
   return out;
 }
 

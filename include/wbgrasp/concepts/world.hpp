@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <concepts>
 #include <ranges>
+#include <string_view>
 
 #include "wbgrasp/concepts/body_part.hpp"
 #include "wbgrasp/concepts/geometry.hpp"
@@ -26,6 +27,8 @@ namespace wbgrasp {
 /// Finger force levels of the grasp controller. Execution (9.3) runs whole trials: the first with
 /// the low finger force, and only if the object dropped a second one, from the start, with the high.
 enum class GraspForce : std::uint8_t { low, high };
+
+[[nodiscard]] constexpr std::string_view name_of(GraspForce f) { return f == GraspForce::low ? "low" : "high"; }
 
 /// What a hand is told: its preshape (3.3.2), whether it grasps, and how hard.
 struct HandCommand {

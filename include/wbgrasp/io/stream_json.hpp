@@ -50,8 +50,6 @@ inline constexpr double max_stream_reach = 5;        ///< m: targets farther fro
 inline constexpr double default_stream_tail = 0.5;   ///< s after the last sample when end_time is absent
 inline constexpr double max_stream_angle_deg = 360;  ///< deg: a palm roll, pitch or yaw beyond is a typo
 
-[[nodiscard]] constexpr std::string_view name_of(GraspForce f) { return f == GraspForce::low ? "low" : "high"; }
-
 namespace detail {
 
 inline void expect_format(const JsonField& root, std::string_view format) {

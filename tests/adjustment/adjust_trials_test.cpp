@@ -1,0 +1,127 @@
+// adjust_sequence's force trials and the contact loop's knocked-away rule, in the kinematic toy
+// world of the concept tests (no robot part ever touches its object) with the humanoid's model.
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include "../concepts/archetypes.hpp"
+#include "../robot/humanoid_fixture.hpp"
+#include "wbgrasp/adjustment/adjust_keyframes.hpp"
+#include "wbgrasp/io/sequence_json.hpp"
+
+namespace adjustment_adjust_trials_test {  // each test file's own: unity batches
+
+using namespace wbgrasp;
+
+namespace {
+
+const GraspSequence& palm_side() {
+  static const GraspSequence s =
+      io::read_sequence(std::string(WBGRASP_SOURCE_DIR) + "/examples/data/templates/4-palm-side.sequence.json").value();
+  return s;
+}
+
+/// Small budgets: the toy world decides the outcome, not the minimum.
+AdjustOptions quick_options() {
+  AdjustOptions o;
+  o.minimization.quick.max_evaluations = 60;
+  o.minimization.gradient.max_evaluations = 60;
+  o.minimization.simplex.max_evaluations = 60;
+  o.minimization.annealer.max_evaluations = 60;
+  o.contact_iterations = 1;
+  o.settle_timeout = 0.5;
+  return o;
+}
+
+/// The toy world whose object has slid `shift` m along x by the first step after a reset: a hand
+/// that knocked it away.
+class KnockingWorld : public archetype::ToyWorld {
+ public:
+  explicit KnockingWorld(double shift) : ToyWorld(0), shift_(shift) {}
+  RigidTransform<double> object_pose() const {
+    RigidTransform<double> X = ToyWorld::object_pose();
+    if (time() > 0) X.p.x() += shift_;
+    return X;
+  }
+
+ private:
+  double shift_;
+};
+
+}  // namespace
+
+TEST_CASE(
+    "adjust_sequence: a grasp that fails in the simulation at low force is tried again at high; with a level given "
+    "just that one") {
+  const RobotModel& robot = test::humanoid();
+  const PlacedObject object = place_on_table(palm_side().object);
+  AdjustOptions o = quick_options();
+  std::vector<GraspForce> traced;
+  o.trace = [&](const AdjustTraceStep& t) {
+    if (traced.empty() || traced.back() != t.force) traced.push_back(t.force);
+  };
+  archetype::ToyWorld world(0);
+  const SequenceAdjustment a = adjust_sequence(world, robot, object, palm_side(), o);
+  CHECK_FALSE(a.feasible());
+  CHECK(a.failure == AdjustFailure::contacts_not_made);  // nothing in the toy world touches the object
+  REQUIRE(a.trials.size() == 2);
+  CHECK(a.trials[0].force == GraspForce::low);
+  CHECK(a.trials[1].force == GraspForce::high);
+  for (const AdjustTrial& t : a.trials) {
+    CHECK(t.failure == AdjustFailure::contacts_not_made);
+    CHECK(t.failed_keyframe == 0);
+    CHECK(t.detail.find("right_hand") != std::string::npos);
+    CHECK(t.simulated_seconds > 0);
+  }
+  CHECK(traced == std::vector<GraspForce>{GraspForce::low, GraspForce::high});
+
+  o.force = GraspForce::high;
+  traced.clear();
+  const SequenceAdjustment h = adjust_sequence(world, robot, object, palm_side(), o);
+  REQUIRE(h.trials.size() == 1);
+  CHECK(h.trials[0].force == GraspForce::high);
+  CHECK(traced == std::vector<GraspForce>{GraspForce::high});
+}
+
+TEST_CASE("adjust_sequence: a failure no force changes runs one trial") {
+  CHECK_FALSE(detail::force_may_help(AdjustFailure::unreachable));
+  CHECK_FALSE(detail::force_may_help(AdjustFailure::unresolved_penetration));
+  CHECK_FALSE(detail::force_may_help(AdjustFailure::too_heavy));
+  CHECK(detail::force_may_help(AdjustFailure::slipped));
+  CHECK(detail::force_may_help(AdjustFailure::on_table));
+  CHECK(detail::force_may_help(AdjustFailure::contacts_not_made));
+  CHECK(detail::force_may_help(AdjustFailure::controller_did_not_settle));
+
+  // the palm-side keyframes against an object 2 m away: unreachable before any simulation
+  const RobotModel& robot = test::humanoid();
+  PlacedObject far = place_on_table(palm_side().object);
+  far.X_WM.p.x() += 2.0;
+  archetype::ToyWorld world(0);
+  AdjustOptions o = quick_options();
+  o.reanchor_distance = 10;  // keep the recorded contacts: the hand cannot follow them 2 m
+  const SequenceAdjustment a = adjust_sequence(world, robot, far, palm_side(), o);
+  CHECK(a.failure == AdjustFailure::unreachable);
+  CHECK(a.trials.size() == 1);
+}
+
+TEST_CASE("adjust_keyframe: an object knocked away from the hands ends the contact loop at once") {
+  const RobotModel& robot = test::humanoid();
+  const PlacedObject object = place_on_table(palm_side().object);
+  AdjustOptions o = quick_options();
+  o.contact_iterations = 3;
+  o.force = GraspForce::low;
+
+  KnockingWorld near(0.02);  // within knocked_away_distance: the loop deepens 3 times
+  const SequenceAdjustment n = adjust_sequence(near, robot, object, palm_side(), o);
+  CHECK(n.failure == AdjustFailure::contacts_not_made);
+  CHECK(n.keyframes.front().contact_iterations == 3);
+
+  KnockingWorld away(0.10);
+  const SequenceAdjustment a = adjust_sequence(away, robot, object, palm_side(), o);
+  CHECK(a.failure == AdjustFailure::contacts_not_made);
+  CHECK(a.keyframes.front().contact_iterations == 0);
+  CHECK(a.keyframes.front().detail.find("knocked away") != std::string::npos);
+}
+
+}  // namespace adjustment_adjust_trials_test
