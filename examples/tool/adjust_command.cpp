@@ -81,6 +81,7 @@ Json keyframe_json(const KeyframeAdjustment& a) {
               {"detail", a.detail},
               {"desired_parts", parts_json(a.desired)},
               {"made_parts", parts_json(a.made)},
+              {"lifted_by_grip", a.lifted_by_grip},
               {"controlling", parts_json(a.keyframe.controlling)},
               {"avoid_table", a.keyframe.avoid_table.value_or(false)},
               {"contact_iterations", a.contact_iterations},

@@ -2,6 +2,7 @@
 // world of the concept tests (no robot part ever touches its object) with the humanoid's model.
 #include <doctest/doctest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,26 @@ TEST_CASE("adjust_keyframe: an object knocked away from the hands ends the conta
   CHECK(a.failure == AdjustFailure::contacts_not_made);
   CHECK(a.keyframes.front().contact_iterations == 0);
   CHECK(a.keyframes.front().detail.find("knocked away") != std::string::npos);
+}
+
+TEST_CASE(
+    "adjust_keyframe: after a reset the hands wrap with the arms held for wrap_seconds before the first control "
+    "step") {
+  const RobotModel& robot = test::humanoid();
+  const PlacedObject object = place_on_table(palm_side().object);
+  for (const double wrap : {0.0, 0.4}) {
+    AdjustOptions o = quick_options();
+    o.force = GraspForce::low;
+    o.wrap_seconds = wrap;
+    std::optional<double> first;
+    o.trace = [&](const AdjustTraceStep& t) {
+      if (!first) first = t.step.time;
+    };
+    archetype::ToyWorld world(0);
+    (void)adjust_sequence(world, robot, object, palm_side(), o);
+    REQUIRE(first);
+    CHECK(*first == doctest::Approx(wrap).epsilon(1e-6));
+  }
 }
 
 }  // namespace adjustment_adjust_trials_test

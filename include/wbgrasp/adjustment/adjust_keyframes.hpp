@@ -13,10 +13,13 @@
 //      (detail::reanchor_contacts, AdjustOptions::reanchor_distance).
 //   2. making contact (7.2): the world reset there without gravity (ours: with gravity while the
 //      keyframe wants the object on the table, whose friction then holds it, and when it starts from
-//      the previous keyframe's held grasp, see adjust_sequence), the hands commanded, the grasp
-//      controller (7.4) driving to the keyframe until the scene settles; then the loop of 7.2.2: the
+//      the previous keyframe's held grasp, see adjust_sequence), the hands commanded to wrap with
+//      the arms held there for wrap_seconds, the controlling parts' contacts re-recorded from that
+//      grip and the cost minimised again with them, then the grasp controller (7.4) driving to the
+//      keyframe until the scene settles; then the loop of 7.2.2: the
 //      desired contacts that are not made (a part of the keyframe's contacts, the table included,
-//      not touching the object) have their desired distance deepened by contact_deepen, the
+//      not touching the object; ours: the table counts as made when robot parts hold the object
+//      at most grip_lift_tolerance above it) have their desired distance deepened by contact_deepen, the
 //      controlling parts' contacts are re-recorded from the settled grip, the cost is minimised again
 //      from the present state and the controller drives there (the hands keep their grip); at most
 //      contact_iterations times, then `contacts_not_made`.
@@ -268,6 +271,15 @@ struct AdjustOptions {
   /// the jar stays on the table when the hand lifts; at high (3 N) the palm-side bottle is pushed
   /// over while the hand closes, and the grip on it forms only at low.
   std::optional<GraspForce> force;
+  /// s of simulated time the hands wrap, the arms held at the keyframe, after a reset and before
+  /// the first drive (7.2: set up, wrap, settle, re-record, re-minimise); 0: the controller drives
+  /// while the hands wrap
+  double wrap_seconds = 1.0;
+  /// m: a desired table contact counts as made when robot parts touch the object and its lowest
+  /// point is at most this above the table top: the grip lifted it (ours: wrapping fingers lift a
+  /// 30 g marker or an egg cup a few millimetres, and deepening the table contact cannot bring it
+  /// back down; the hold of 7.3 then judges the grip)
+  double grip_lift_tolerance = 0.02;
   /// m: the 7.2.2 loop gives up (contacts_not_made) when no robot part touches the object and it
   /// lies farther than this from the keyframe's object pose: it was knocked away (the palm-side
   /// bottle, pushed over at high force, rolled on for 30 s of contact drives)
@@ -284,11 +296,12 @@ struct KeyframeAdjustment {
   AdjustFailure failure = AdjustFailure::none;
   std::string detail;  ///< a sentence on the failure (which part, how far), empty on success
   KeyframeMinimization minimization;
-  std::vector<BodyPart> desired;                    ///< parts the keyframe's contacts ask for (the table included)
-  std::vector<BodyPart> made;                       ///< of those, the ones touching after 7.2
-  int contact_iterations = 0;                       ///< deepenings of 7.2.2
-  int hold_iterations = 0;                          ///< index of the last hold run (internal)
-  int holds = 0;                                    ///< hold runs of 7.3 (0: the keyframe failed before holding)
+  std::vector<BodyPart> desired;  ///< parts the keyframe's contacts ask for (the table included)
+  std::vector<BodyPart> made;     ///< of those, the ones touching after 7.2
+  bool lifted_by_grip = false;    ///< the table among `made` without touching (AdjustOptions::grip_lift_tolerance)
+  int contact_iterations = 0;     ///< deepenings of 7.2.2
+  int hold_iterations = 0;        ///< index of the last hold run (internal)
+  int holds = 0;                  ///< hold runs of 7.3 (0: the keyframe failed before holding)
   double hold_displacement = 0, hold_rotation = 0;  ///< m, rad, of the last hold
   double hold_height = 0;                           ///< m, the object's lowest point after the last hold
   double max_saturation = 0;                        ///< largest arm servo saturation in the last hold
@@ -456,6 +469,28 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   double retried = 0;  // simulated time of drives a restore took back
   const auto elapsed = [&] { return retried + world.time() - t0; };
   std::optional<GraspForce> force = opt.force;
+  // 7.2: after a reset the hands wrap with the arms held at the keyframe, for wrap_seconds; the
+  // controlling parts' contacts are re-recorded from that grip and the cost minimised again with
+  // them, and only then does the controller drive (a drive from the previous keyframe's held grasp
+  // finds the hands wrapped already)
+  if (!start && opt.wrap_seconds > 0) {
+    controller.command_hands(world, k, force);
+    world.set_joint_targets(with_open_hands(robot, k.q, k.hands));
+    const double tw = world.time();
+    while (world.time() - tw < opt.wrap_seconds - 1e-9) world.step_to(world.time() + opt.controller.period);
+    const detail::DemoSample s = controller.sample(world);
+    const std::vector<BodyPart> wrapped = controlling_parts(detail::parts_of(s.touching));
+    if (!wrapped.empty()) {
+      const std::vector<KeyframeContact> now = detail::sampled_contacts(s);
+      for (BodyPart p : wrapped) detail::replace_part_contacts(k, p, now);
+      targets = keyframe_targets(k);
+      const KeyframeMinimization m =
+          minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), fix_object ? X_fixed : s.X_WO, targets,
+                            fix_object, opt.minimization);
+      k.q = m.q;
+      k.X_WO = m.X_WO;
+    }
+  }
   DriveResult first = controller.drive(world, k, opt.settle_timeout, force);
   // ours: a drive from the previous keyframe's held grasp moves a held object, and 7.3's remedy
   // for a grip that lets go applies to it too: when the object was dropped, or left on the table
@@ -496,12 +531,26 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   for (;; ++out.contact_iterations) {
     const detail::DemoSample s = controller.sample(world);
     const std::vector<BodyPart> touching = detail::parts_of(s.touching);
-    out.made.clear();
-    std::vector<BodyPart> missing;
-    for (BodyPart p : out.desired) (detail::contains(touching, p) ? out.made : missing).push_back(p);
-    if (missing.empty()) break;
     const bool robot_touches =
         std::ranges::any_of(touching, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; });
+    // ours: a grip that lifted the object off the table has made the table contact's purpose
+    const auto lifted_by_grip = [&] {
+      if (!robot_touches) return false;
+      const RigidTransform<double> X_WM = s.X_WO * (object.X_WO().inverse() * object.X_WM);
+      return detail::lowest_point_z<double>(posed_primitives(object.model, X_WM)) <= opt.grip_lift_tolerance;
+    };
+    out.made.clear();
+    out.lifted_by_grip = false;
+    std::vector<BodyPart> missing;
+    for (BodyPart p : out.desired) {
+      if (p == BodyPart::table && !detail::contains(touching, p) && lifted_by_grip()) {
+        out.lifted_by_grip = true;
+        out.made.push_back(p);
+        continue;
+      }
+      (detail::contains(touching, p) ? out.made : missing).push_back(p);
+    }
+    if (missing.empty()) break;
     if (!robot_touches && (s.X_WO.p - k.X_WO.p).norm() > opt.knocked_away_distance) {
       out.simulated_seconds = elapsed();
       return finish(AdjustFailure::contacts_not_made,
