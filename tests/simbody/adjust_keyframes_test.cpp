@@ -70,10 +70,9 @@ TEST_CASE("adjust_sequence: the palm-top jar stays on the table in the low-force
   CHECK(a.sequence.keyframes.back().hands[index_of(Side::right)].force == GraspForce::high);
 }
 
-// The first done-when of issue 14, not met yet (templates 1, 3, 4 and 5 pass; 2, 6 and 7 stop: the
-// marker tips in the fingertip grip of its contact keyframe, the club does not reach the shoulder,
-// the sign is not lifted off the table): may_fail keeps `make test-all` green while it is open; its
-// messages say where each template stops. Remove may_fail when it passes.
+// The first done-when of issue 14, not met yet (templates 1-5 pass; 6 and 7 stop: the club does not
+// reach the shoulder, the sign is not lifted off the table): may_fail keeps `make test-all` green
+// while it is open; its messages say where each template stops. Remove may_fail when it passes.
 TEST_CASE("adjust_sequence: every template on its own object is feasible with the thesis's keyframe counts" *
           doctest::test_suite("slow") * doctest::may_fail()) {
   const std::vector<std::pair<std::string, std::size_t>> expected{

@@ -22,11 +22,10 @@ namespace simbody_adjusted_recheck_test {  // each test file's own: unity batche
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
-// A done-when of issue 14, not met yet: the two-hand template's keyframes hold from a reset; the
-// precision-top spool's end keyframe turns 16 degrees (the limit is 10) and the palm-side bottle's
-// end keyframe drops the bottle: those grips held in adjustment, reached by a continuous lift, but
-// not from a reset with no force built up. may_fail keeps `make test-all` green while it is open;
-// its messages say what each keyframe did. Remove may_fail when it passes.
+// A done-when of issue 14, not met yet: 9 of the 10 keyframes of templates 1-5 hold from a reset;
+// the palm-side end keyframe keeps its bottle up but turns it 12 degrees (the limit is 10).
+// may_fail keeps `make test-all` green while it is open; its messages say what each keyframe did.
+// Remove may_fail when it passes.
 TEST_CASE("adjusted templates: every keyframe reset in a fresh world where it was held holds its object 2 s" *
           doctest::test_suite("slow") * doctest::may_fail()) {
   const RobotModel& robot = test::humanoid();
@@ -35,7 +34,7 @@ TEST_CASE("adjusted templates: every keyframe reset in a fresh world where it wa
   for (const auto& e : fs::directory_iterator(fs::path(WBGRASP_SOURCE_DIR) / "examples" / "data" / "adjusted"))
     if (e.path().extension() == ".json") files.push_back(e.path());
   std::ranges::sort(files);
-  REQUIRE(files.size() >= 4);
+  REQUIRE(files.size() >= 5);
   int keyframes = 0;
   for (const fs::path& f : files) {
     const GraspSequence s = io::read_sequence(f).value();
