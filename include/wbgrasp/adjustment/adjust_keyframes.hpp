@@ -75,6 +75,7 @@
 #include <functional>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -320,6 +321,11 @@ inline std::vector<BodyPart> target_parts(const KeyframeTargets& t) {
 
 inline bool contains(std::span<const BodyPart> parts, BodyPart p) { return std::ranges::find(parts, p) != parts.end(); }
 
+/// Whether a robot part (not the table or another environment part) is among `parts`.
+inline bool any_robot_part(std::span<const BodyPart> parts) {
+  return std::ranges::any_of(parts, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; });
+}
+
 /// The keyframe's contacts of `part` replaced by `now` (for a hand: its knuckle contact), each
 /// keeping the deepest desired distance the keyframe had for the part.
 inline void replace_part_contacts(Keyframe& k, BodyPart part, std::span<const KeyframeContact> now) {
@@ -469,6 +475,17 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   double retried = 0;  // simulated time of drives a restore took back
   const auto elapsed = [&] { return retried + world.time() - t0; };
   std::optional<GraspForce> force = opt.force;
+  // the contacts of `parts` re-recorded from the sample and the cost minimised again from it (7.2)
+  const auto rerecord_and_minimize = [&](const detail::DemoSample& s, std::span<const BodyPart> parts) {
+    const std::vector<KeyframeContact> now = detail::sampled_contacts(s);
+    for (BodyPart p : parts) detail::replace_part_contacts(k, p, now);
+    targets = keyframe_targets(k);
+    const KeyframeMinimization m =
+        minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), fix_object ? X_fixed : s.X_WO, targets,
+                          fix_object, opt.minimization);
+    k.q = m.q;
+    k.X_WO = m.X_WO;
+  };
   // 7.2: after a reset the hands wrap with the arms held at the keyframe, for wrap_seconds; the
   // controlling parts' contacts are re-recorded from that grip and the cost minimised again with
   // them, and only then does the controller drive (a drive from the previous keyframe's held grasp
@@ -480,16 +497,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     while (world.time() - tw < opt.wrap_seconds - 1e-9) world.step_to(world.time() + opt.controller.period);
     const detail::DemoSample s = controller.sample(world);
     const std::vector<BodyPart> wrapped = controlling_parts(detail::parts_of(s.touching));
-    if (!wrapped.empty()) {
-      const std::vector<KeyframeContact> now = detail::sampled_contacts(s);
-      for (BodyPart p : wrapped) detail::replace_part_contacts(k, p, now);
-      targets = keyframe_targets(k);
-      const KeyframeMinimization m =
-          minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), fix_object ? X_fixed : s.X_WO, targets,
-                            fix_object, opt.minimization);
-      k.q = m.q;
-      k.X_WO = m.X_WO;
-    }
+    if (!wrapped.empty()) rerecord_and_minimize(s, wrapped);
   }
   DriveResult first = controller.drive(world, k, opt.settle_timeout, force);
   // ours: a drive from the previous keyframe's held grasp moves a held object, and 7.3's remedy
@@ -531,8 +539,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   for (;; ++out.contact_iterations) {
     const detail::DemoSample s = controller.sample(world);
     const std::vector<BodyPart> touching = detail::parts_of(s.touching);
-    const bool robot_touches =
-        std::ranges::any_of(touching, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; });
+    const bool robot_touches = detail::any_robot_part(touching);
     // ours: a grip that lifted the object off the table has made the table contact's purpose
     const auto lifted_by_grip = [&] {
       if (!robot_touches) return false;
@@ -566,14 +573,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
                     "not touching after " + std::to_string(opt.contact_iterations) + " deepenings: " + names);
     }
     for (BodyPart p : missing) detail::deepen(k, p, opt.contact_deepen);
-    const std::vector<KeyframeContact> now = detail::sampled_contacts(s);
-    for (BodyPart p : controlling_parts(touching)) detail::replace_part_contacts(k, p, now);
-    targets = keyframe_targets(k);
-    const KeyframeMinimization m =
-        minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), fix_object ? X_fixed : s.X_WO, targets,
-                          fix_object, opt.minimization);
-    k.q = m.q;
-    k.X_WO = m.X_WO;
+    rerecord_and_minimize(s, controlling_parts(touching));
     stage = "contact";
     iteration = out.contact_iterations + 1;
     controller.drive(world, k, opt.settle_timeout, force);
@@ -720,8 +720,7 @@ SequenceAdjustment adjust_sequence_trial(W& world, const RobotModel& robot, cons
       for (BodyPart p : previous->controlling)
         if (k.touches(p)) detail::replace_part_contacts(k, p, held);
     }
-    const bool robot_touches =
-        std::ranges::any_of(k.touching, [](BodyPart p) { return role_of(p) != BodyPartRole::environment; });
+    const bool robot_touches = detail::any_robot_part(k.touching);
     const bool fix = first_contact && robot_touches;
     typename W::Snapshot next{};
     AdjustOptions o = opt;
