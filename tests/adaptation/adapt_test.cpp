@@ -40,6 +40,15 @@ const AdaptationCandidate& find(const Adaptation& a, const std::string& tg, cons
   FAIL("no candidate " << tg << " -> " << og << " " << rot << (flip ? " flipped" : ""));
   return a.candidates.front();
 }
+/// The shipped template whose file name starts with its id ("3-palm-top.sequence.json").
+GraspSequence template_with_id(int id) {
+  for (const auto& e : fs::directory_iterator(data / "templates"))
+    if (e.path().filename().string().starts_with(std::to_string(id) + "-") &&
+        e.path().string().ends_with(".sequence.json"))
+      return io::read_sequence(e.path()).value();
+  FAIL("no template " << id);
+  return {};
+}
 /// Distance from an object-frame point to the object's surface.
 double surface_distance(const PlacedObject& o, const Vec3<double>& p_O) {
   return std::abs(
@@ -190,11 +199,7 @@ TEST_CASE("adapt: the shipped labels and coefficients put an acceptable candidat
     CAPTURE(ol.object);
     const std::string name = fs::path(ol.object).stem().string();
     CHECK(name.substr(0, 1) == std::to_string(ol.template_id));  // each under its own template
-    GraspSequence t;
-    for (const auto& e : fs::directory_iterator(data / "templates"))
-      if (e.path().filename().string().starts_with(std::to_string(ol.template_id) + "-") &&
-          e.path().string().ends_with(".sequence.json"))
-        t = io::read_sequence(e.path()).value();
+    const GraspSequence t = template_with_id(ol.template_id);
     AdaptOptions opt;
     opt.match.rules = labels.group_sets;
     const Adaptation a = adapt_candidates(robot(), t, place_on_table(io::read_object(ol.object_path).value()),
@@ -210,6 +215,39 @@ TEST_CASE("adapt: the shipped labels and coefficients put an acceptable candidat
   CHECK(coefficients.learned->best_acceptable == acceptable);
   CHECK(coefficients.learned->best_optimal == optimal);
   MESSAGE("best candidate acceptable or optimal for " << acceptable << " of 35, optimal for " << optimal);
+}
+
+TEST_CASE("adapt: the mapped object poses keep every contact above the table for the 35 objects") {
+  // A keyframe's guessed pose moves the new object by the template object's displacement: its
+  // turn is taken in the object's own frame and carried over by the match's R_NT. Applied in the
+  // world frame instead, the over-shoulder club's 93 degree roll about its own axis pitched the
+  // baseball bat, lying at another angle, until its grasped end was 22 cm under the table top.
+  const io::LabelsFile labels = io::read_labels(data / "adaptation" / "labels.json").value();
+  const io::CoefficientsFile coefficients = io::read_coefficients(data / "adaptation" / "coefficients.json").value();
+  double lowest = 1;
+  std::string where;
+  for (const io::ObjectLabels& ol : labels.objects) {
+    CAPTURE(ol.object);
+    const GraspSequence t = template_with_id(ol.template_id);
+    AdaptOptions opt;
+    opt.match.rules = labels.group_sets;
+    const PlacedObject o = place_on_table(io::read_object(ol.object_path).value());
+    const Adaptation a = adapt_candidates(robot(), t, o, coefficients.coefficients, opt);
+    REQUIRE(!a.candidates.empty());
+    const GraspSequence m = map_sequence(robot(), t, o, a.candidates.front().match);
+    for (std::size_t k = 1; k < m.keyframes.size(); ++k) {
+      auto check = [&](const KeyframeContact& c) {
+        if (c.part == BodyPart::table) return;
+        const double z = (m.keyframes[k].X_WO * c.p_O).z();
+        CHECK(z > -0.01);
+        if (z < lowest) lowest = z, where = ol.object + " keyframe " + std::to_string(k);
+      };
+      for (const KeyframeContact& c : m.keyframes[k].contacts) check(c);
+      for (const HandState& h : m.keyframes[k].hands)
+        if (h.contact) check(*h.contact);
+    }
+  }
+  MESSAGE("the lowest mapped contact is " << lowest * 1e3 << " mm above the table top (" << where << ")");
 }
 
 TEST_CASE("adapt: mirrored_configuration swaps the arms and hands and is its own inverse") {

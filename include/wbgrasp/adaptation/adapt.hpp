@@ -301,8 +301,11 @@ double > [[nodiscard]] Adaptation adapt_candidates(const R& robot, const GraspSe
 /// contacts mapped (6.3), parts, hands and configuration mirrored for a flipped template, and an
 /// initial guess of the object's pose per keyframe for adjustment (ch. 7): the new object's start
 /// pose while the template object has not moved (within 1 mm and 1 degree), afterwards the start
-/// pose moved by the template object's own displacement since its start (a guess, named so:
-/// adjustment decides the real pose).
+/// pose moved by the template object's own displacement since its start: its translation in the
+/// world, its turn in its own frame carried to the new object's frame by the match's lined-up
+/// rotation R_NT (a turn applied in the world frame instead rolls a club about its axis but
+/// pitches a bat lying at another angle, 90 degrees into the table). A guess, named so:
+/// adjustment decides the real pose.
 template <RobotKinematics R>
 requires std::same_as < robot_scalar_t<R>,
 double > [[nodiscard]] GraspSequence map_sequence(const R& robot, const GraspSequence& templ,
@@ -346,8 +349,8 @@ double > [[nodiscard]] GraspSequence map_sequence(const R& robot, const GraspSeq
     const double turned = Eigen::AngleAxisd(X_WT.R * X_WT0m.R.transpose()).angle();
     if (moved < 1e-3 && turned < deg_to_rad(1.0))
       n.X_WO = X_WN0;
-    else
-      n.X_WO = {X_WT.R * X_WT0m.R.transpose() * X_WN0.R, X_WN0.p + (X_WT.p - X_WT0m.p)};
+    else  // the template's turn in its own frame, carried to the new object's by the match's R_NT
+      n.X_WO = {X_WN0.R * m.R_NT * (X_WT0m.R.transpose() * X_WT.R) * m.R_NT.transpose(), X_WN0.p + (X_WT.p - X_WT0m.p)};
     out.keyframes.push_back(std::move(n));
   }
   return out;
