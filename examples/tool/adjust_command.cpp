@@ -20,8 +20,9 @@
 // stage, iteration, time, the object's pose, touching and controlling parts, both phases' costs and
 // object poses, the most saturated arm joint, and every contact of the object: link, force, depth,
 // point and normal), atomically, feasible or not. By default the sequence is adjusted with the
-// hands at low force and, if that fails in the simulation, again at high (AdjustOptions::force);
-// --force low|high runs that trial alone. Exit 0 feasible, 1 infeasible (the reason on stderr too), 2 bad input.
+// hands at low force and, if that fails in the simulation, again at high (AdjustOptions::force),
+// then once more at that level without the wrap (AdjustOptions::unwrapped_trial);
+// --force low|high runs that level alone (and its unwrapped trial). Exit 0 feasible, 1 infeasible (the reason on stderr too), 2 bad input.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -82,6 +83,7 @@ Json keyframe_json(const KeyframeAdjustment& a) {
               {"desired_parts", parts_json(a.desired)},
               {"made_parts", parts_json(a.made)},
               {"lifted_by_grip", a.lifted_by_grip},
+              {"wrap", {{"push", a.wrap_push}, {"undone", a.wrap_undone}}},
               {"controlling", parts_json(a.keyframe.controlling)},
               {"avoid_table", a.keyframe.avoid_table.value_or(false)},
               {"contact_iterations", a.contact_iterations},
@@ -151,6 +153,7 @@ Json trials_json(std::span<const AdjustTrial> trials) {
   Json j = Json::array();
   for (const AdjustTrial& t : trials) {
     Json r{{"force", name_of(t.force)},
+           {"wrapped", t.wrapped},
            {"feasible", t.failure == AdjustFailure::none},
            {"reason", name_of(t.failure)},
            {"simulated_seconds", t.simulated_seconds},
@@ -165,7 +168,7 @@ Json trials_json(std::span<const AdjustTrial> trials) {
 }
 
 std::string trial_line(const AdjustTrial& t) {
-  return "trial at " + std::string(name_of(t.force)) + " force: " +
+  return "trial at " + std::string(name_of(t.force)) + " force" + (t.wrapped ? "" : " without the wrap") + ": " +
          (t.failure == AdjustFailure::none
               ? std::string("feasible")
               : std::string(name_of(t.failure)) + " at keyframe " + std::to_string(t.failed_keyframe + 1)) +
@@ -230,7 +233,11 @@ int run_adjust(AdjustCommandOptions opt) {
   if (!opt.out.empty() && !output_directory_or_report(opt.out)) return exit_bad_input;
   if (!opt.trace.empty() && !output_directory_or_report(opt.trace)) return exit_bad_input;
   const PlacedObject placed = place_on_table(*m);
-  if (!placeable_or_report(*robot, seq->keyframes.front().q, placed, opt.object)) return exit_bad_input;
+  // the object must stand clear of the robot at rest, where every world starts (demo record's
+  // check): the start keyframe is the demonstration's first recorded state, which no adjustment
+  // world sets up (the arms of the two-hand template's start hover where a crate 40 cm wide
+  // stands) and which execution replaces with its own start (9.1)
+  if (!placeable_or_report(*robot, robot->neutral_configuration(), placed, opt.object)) return exit_bad_input;
 
   const auto t0 = std::chrono::steady_clock::now();
   SequenceAdjustment a;
@@ -338,7 +345,8 @@ void add_adjust_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--force", opt->force,
                   "The grasping hands' force level: trials (the default: the whole sequence at low, then at high "
                   "if the grasp failed in the simulation, as execution's two trials), low or high (that trial "
-                  "alone)")
+                  "alone); either way, if the grasp still failed in the simulation, one more trial at the last "
+                  "level without the wrap (the controller closes the hands as it drives)")
       ->check(CLI::IsMember({"trials", "low", "high"}))
       ->type_name("trials|low|high");
   cmd->add_flag("--json", opt->json, "Print the report as JSON");

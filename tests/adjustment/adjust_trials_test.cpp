@@ -53,8 +53,8 @@ class KnockingWorld : public archetype::ToyWorld {
 }  // namespace
 
 TEST_CASE(
-    "adjust_sequence: a grasp that fails in the simulation at low force is tried again at high; with a level given "
-    "just that one") {
+    "adjust_sequence: a grasp that fails in the simulation at low force is tried again at high and then at high "
+    "without the wrap; with a level given just that level") {
   const RobotModel& robot = test::humanoid();
   const PlacedObject object = place_on_table(palm_side().object);
   AdjustOptions o = quick_options();
@@ -66,9 +66,13 @@ TEST_CASE(
   const SequenceAdjustment a = adjust_sequence(world, robot, object, palm_side(), o);
   CHECK_FALSE(a.feasible());
   CHECK(a.failure == AdjustFailure::contacts_not_made);  // nothing in the toy world touches the object
-  REQUIRE(a.trials.size() == 2);
+  REQUIRE(a.trials.size() == 3);  // low and high with the wrap, then high without it
   CHECK(a.trials[0].force == GraspForce::low);
   CHECK(a.trials[1].force == GraspForce::high);
+  CHECK(a.trials[2].force == GraspForce::high);
+  CHECK(a.trials[0].wrapped);
+  CHECK(a.trials[1].wrapped);
+  CHECK_FALSE(a.trials[2].wrapped);
   for (const AdjustTrial& t : a.trials) {
     CHECK(t.failure == AdjustFailure::contacts_not_made);
     CHECK(t.failed_keyframe == 0);
@@ -80,9 +84,15 @@ TEST_CASE(
   o.force = GraspForce::high;
   traced.clear();
   const SequenceAdjustment h = adjust_sequence(world, robot, object, palm_side(), o);
-  REQUIRE(h.trials.size() == 1);
+  REQUIRE(h.trials.size() == 2);  // that level, with the wrap and without
   CHECK(h.trials[0].force == GraspForce::high);
+  CHECK(h.trials[1].force == GraspForce::high);
+  CHECK_FALSE(h.trials[1].wrapped);
   CHECK(traced == std::vector<GraspForce>{GraspForce::high});
+
+  o.unwrapped_trial = false;
+  const SequenceAdjustment w = adjust_sequence(world, robot, object, palm_side(), o);
+  CHECK(w.trials.size() == 1);
 }
 
 TEST_CASE("adjust_sequence: a failure no force changes runs one trial") {
@@ -142,6 +152,32 @@ TEST_CASE(
     (void)adjust_sequence(world, robot, object, palm_side(), o);
     REQUIRE(first);
     CHECK(*first == doctest::Approx(wrap).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("adjust_keyframe: a wrap that pushed the object past wrap_max_push is taken back and the controller drives") {
+  const RobotModel& robot = test::humanoid();
+  const PlacedObject object = place_on_table(palm_side().object);
+  for (const double push : {0.005, 0.02}) {
+    CAPTURE(push);
+    AdjustOptions o = quick_options();
+    o.force = GraspForce::low;
+    o.wrap_seconds = 0.4;
+    std::optional<double> first;
+    o.trace = [&](const AdjustTraceStep& t) {
+      if (!first) first = t.step.time;
+    };
+    KnockingWorld world(push);  // the object slides `push` along x once the world steps
+    const SequenceAdjustment a = adjust_sequence(world, robot, object, palm_side(), o);
+    REQUIRE(first);
+    const KeyframeAdjustment& k = a.keyframes.front();
+    CHECK(k.wrap_push == doctest::Approx(push));
+    const bool undone = push > o.wrap_max_push;
+    CHECK(k.wrap_undone == undone);
+    // undone: the world reset again, the first control step at its start; else after the wrap
+    CHECK(*first == doctest::Approx(undone ? 0.0 : 0.4).epsilon(1e-6));
+    // the simulated time counts the wrap either way
+    CHECK(k.simulated_seconds >= 0.4);
   }
 }
 

@@ -15,8 +15,10 @@
 //      keyframe wants the object on the table, whose friction then holds it, and when it starts from
 //      the previous keyframe's held grasp, see adjust_sequence), the hands commanded to wrap with
 //      the arms held there for wrap_seconds, the controlling parts' contacts re-recorded from that
-//      grip and the cost minimised again with them, then the grasp controller (7.4) driving to the
-//      keyframe until the scene settles; then the loop of 7.2.2: the
+//      grip and the cost minimised again with them, the object fixed where the wrap left it (ours:
+//      a wrap that pushed the object farther than wrap_max_push is taken back, the world reset,
+//      and the controller closes the hands as it drives), then the grasp controller (7.4) driving
+//      to the keyframe until the scene settles; then the loop of 7.2.2: the
 //      desired contacts that are not made (a part of the keyframe's contacts, the table included,
 //      not touching the object; ours: the table counts as made when robot parts hold the object
 //      at most grip_lift_tolerance above it) have their desired distance deepened by contact_deepen, the
@@ -62,7 +64,8 @@
 // of it as a table-depart keyframe that must hold the object off the table (7.5). The first
 // failure ends the trial. Trials (ours, as execution's of 9.3): the whole sequence with the hands
 // at low force, then, when that failed in the simulation, again at high (AdjustOptions::force); the
-// grasp is infeasible with the last trial's failing keyframe and reason.
+// grasp is infeasible with the last trial's failing keyframe and reason. Ours: when the wrapped
+// trials failed in the simulation, one more at the last level without the wrap (unwrapped_trial).
 //
 // Every threshold is a field of AdjustOptions (the thesis gives none); the defaults were chosen on
 // the templates and the training objects.
@@ -276,6 +279,16 @@ struct AdjustOptions {
   /// the first drive (7.2: set up, wrap, settle, re-record, re-minimise); 0: the controller drives
   /// while the hands wrap
   double wrap_seconds = 1.0;
+  /// m: a wrap that moved the object farther than this is taken back, and the controller drives
+  /// while the hands close (ours: with the arms held, the palm-top grasp's fingers slid the tea
+  /// tin 4.3 cm over the table toward the robot; the wraps of templates 1-6 on their own objects
+  /// move them 0 to 7 mm)
+  double wrap_max_push = 0.01;
+  /// When the wrapped trials fail in the simulation, one more at the last trial's level without the
+  /// wrap: the controller closes the hands as it drives (ours: held arms let a palm grasp's fingers
+  /// close around a milk carton or a tuna can before the palm comes in, a fingertip grip that
+  /// drops it in the lift; driving while they close brings the palm in)
+  bool unwrapped_trial = true;
   /// m: a desired table contact counts as made when robot parts touch the object and its lowest
   /// point is at most this above the table top: the grip lifted it (ours: wrapping fingers lift a
   /// 30 g marker or an egg cup a few millimetres, and deepening the table contact cannot bring it
@@ -300,6 +313,8 @@ struct KeyframeAdjustment {
   std::vector<BodyPart> desired;  ///< parts the keyframe's contacts ask for (the table included)
   std::vector<BodyPart> made;     ///< of those, the ones touching after 7.2
   bool lifted_by_grip = false;    ///< the table among `made` without touching (AdjustOptions::grip_lift_tolerance)
+  double wrap_push = 0;           ///< m the object moved during the wrap (0: no wrap)
+  bool wrap_undone = false;       ///< the wrap moved it past AdjustOptions::wrap_max_push and was taken back
   int contact_iterations = 0;     ///< deepenings of 7.2.2
   int hold_iterations = 0;        ///< index of the last hold run (internal)
   int holds = 0;                  ///< hold runs of 7.3 (0: the keyframe failed before holding)
@@ -367,6 +382,12 @@ inline std::vector<KeyframeContact> sampled_contacts(const DemoSample& s) {
   return out;
 }
 
+/// Whether X lies past the re-anchoring thresholds (AdjustOptions::reanchor_distance, _rotation) from X_rest.
+inline bool moved_from(const RigidTransform<double>& X, const RigidTransform<double>& X_rest, const AdjustOptions& opt) {
+  return (X.p - X_rest.p).norm() > opt.reanchor_distance ||
+         Eigen::AngleAxisd(Mat3<double>(X_rest.R.transpose() * X.R)).angle() > opt.reanchor_rotation;
+}
+
 /// Moves the contacts of k, recorded with the object at X_from, onto the object at X_to: each
 /// contact's object point goes to the surface point of the object at X_to nearest to where it was
 /// in the world, with that point's normal, and its relative orientation keeps the part's world
@@ -391,7 +412,9 @@ inline void reanchor_contacts(Keyframe& k, const PlacedObject& object, const Rig
 }  // namespace detail
 
 /// Adjusts one keyframe (file comment) in `world`, which it resets.
-/// @param fix_object keep the object at X_fixed (the first keyframe with contact: its resting pose)
+/// @param fix_object keep the object at X_fixed (the first keyframe with contact: its resting pose),
+///                   not a variable; each re-minimisation after the wrap and in 7.2.2 keeps it
+///                   fixed where it then is
 /// @param start      when given, the world starts from this state (the previous keyframe's held
 ///                   grasp) instead of a reset at the minimised configuration
 /// @param held       when given, receives the world's state after a successful hold
@@ -404,10 +427,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   KeyframeAdjustment out;
   Keyframe k = mapped;
   if (fix_object) {
-    const double moved = (mapped.X_WO.p - X_fixed.p).norm();
-    const double turned = Eigen::AngleAxisd(Mat3<double>(X_fixed.R.transpose() * mapped.X_WO.R)).angle();
-    if (moved > opt.reanchor_distance || turned > opt.reanchor_rotation)
-      detail::reanchor_contacts(k, object, mapped.X_WO, X_fixed);
+    if (detail::moved_from(mapped.X_WO, X_fixed, opt)) detail::reanchor_contacts(k, object, mapped.X_WO, X_fixed);
     k.X_WO = X_fixed;
   }
   k.avoid_table =
@@ -475,14 +495,16 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   double retried = 0;  // simulated time of drives a restore took back
   const auto elapsed = [&] { return retried + world.time() - t0; };
   std::optional<GraspForce> force = opt.force;
-  // the contacts of `parts` re-recorded from the sample and the cost minimised again from it (7.2)
+  // the contacts of `parts` re-recorded from the sample and the cost minimised again from it (7.2);
+  // a fixed object stays fixed where it is now: the contacts were recorded there, and the drive
+  // would otherwise put the hand where the object was before the fingers nudged it, dragging it
+  // along under a palm pressing (the palm-top tea tin, pushed 4 cm by its wrap: 50 N)
   const auto rerecord_and_minimize = [&](const detail::DemoSample& s, std::span<const BodyPart> parts) {
     const std::vector<KeyframeContact> now = detail::sampled_contacts(s);
     for (BodyPart p : parts) detail::replace_part_contacts(k, p, now);
     targets = keyframe_targets(k);
-    const KeyframeMinimization m =
-        minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), fix_object ? X_fixed : s.X_WO, targets,
-                          fix_object, opt.minimization);
+    const KeyframeMinimization m = minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), s.X_WO,
+                                                     targets, fix_object, opt.minimization);
     k.q = m.q;
     k.X_WO = m.X_WO;
   };
@@ -490,14 +512,26 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   // controlling parts' contacts are re-recorded from that grip and the cost minimised again with
   // them, and only then does the controller drive (a drive from the previous keyframe's held grasp
   // finds the hands wrapped already)
+  // (ours: a wrap that pushed the object farther than wrap_max_push, fingers closing on a short
+  // object and sliding it over the table, is taken back: the world is reset and the controller
+  // drives while the hands close, keeping the object where the keyframe wants it)
   if (!start && opt.wrap_seconds > 0) {
     controller.command_hands(world, k, force);
     world.set_joint_targets(with_open_hands(robot, k.q, k.hands));
     const double tw = world.time();
     while (world.time() - tw < opt.wrap_seconds - 1e-9) world.step_to(world.time() + opt.controller.period);
     const detail::DemoSample s = controller.sample(world);
-    const std::vector<BodyPart> wrapped = controlling_parts(detail::parts_of(s.touching));
-    if (!wrapped.empty()) rerecord_and_minimize(s, wrapped);
+    out.wrap_push = (s.X_WO.p - k.X_WO.p).norm();
+    if (out.wrap_push > opt.wrap_max_push) {
+      retried += world.time() - t0;
+      world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO);
+      world.set_gravity(on_table);
+      controller.restart();
+      out.wrap_undone = true;
+    } else {
+      const std::vector<BodyPart> wrapped = controlling_parts(detail::parts_of(s.touching));
+      if (!wrapped.empty()) rerecord_and_minimize(s, wrapped);
+    }
   }
   DriveResult first = controller.drive(world, k, opt.settle_timeout, force);
   // ours: a drive from the previous keyframe's held grasp moves a held object, and 7.3's remedy
@@ -672,6 +706,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
 /// One trial of a sequence's adjustment at one force level (AdjustOptions::force).
 struct AdjustTrial {
   GraspForce force = GraspForce::low;
+  bool wrapped = true;  ///< the hands wrapped with the arms held after each reset (AdjustOptions::wrap_seconds)
   AdjustFailure failure = AdjustFailure::none;
   int failed_keyframe = -1;  ///< index among the trial's adjusted keyframes (the start not included)
   std::string detail;        ///< the failing keyframe's
@@ -765,20 +800,30 @@ SequenceAdjustment adjust_sequence_trial(W& world, const RobotModel& robot, cons
 
 /// Adjusts every keyframe of a mapped sequence in turn (file comment), in the trials of
 /// AdjustOptions::force: by default the whole sequence at low force and, when that failed in the
-/// simulation (detail::force_may_help), again at high, as execution's two trials (9.3).
+/// simulation (detail::force_may_help), again at high, as execution's two trials (9.3); then, when
+/// AdjustOptions::unwrapped_trial, at the last level without the wrap.
 template <World W>
 SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const PlacedObject& object,
                                    const GraspSequence& mapped, const AdjustOptions& opt = {}) {
-  std::vector<GraspForce> levels{GraspForce::low, GraspForce::high};
-  if (opt.force) levels = {*opt.force};
+  struct Level {
+    GraspForce force;
+    bool wrap;
+  };
+  std::vector<Level> levels{{GraspForce::low, true}, {GraspForce::high, true}};
+  if (opt.force) levels = {{*opt.force, true}};
+  if (opt.wrap_seconds <= 0)
+    for (Level& l : levels) l.wrap = false;
+  else if (opt.unwrapped_trial)
+    levels.push_back({levels.back().force, false});
   SequenceAdjustment out;
   std::vector<AdjustTrial> trials;
-  for (GraspForce level : levels) {
+  for (const Level level : levels) {
     const auto wall0 = std::chrono::steady_clock::now();
     AdjustOptions o = opt;
-    o.force = level;
+    o.force = level.force;
+    if (!level.wrap) o.wrap_seconds = 0;
     out = detail::adjust_sequence_trial(world, robot, object, mapped, o);
-    AdjustTrial t{level, out.failure, out.failed_keyframe};
+    AdjustTrial t{level.force, level.wrap, out.failure, out.failed_keyframe, {}, 0, 0};
     if (!out.feasible()) t.detail = out.keyframes[static_cast<std::size_t>(out.failed_keyframe)].detail;
     for (const KeyframeAdjustment& k : out.keyframes) t.simulated_seconds += k.simulated_seconds;
     t.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
