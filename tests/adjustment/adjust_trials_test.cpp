@@ -163,6 +163,7 @@ TEST_CASE("adjust_keyframe: a wrap that pushed the object past wrap_max_push is 
     AdjustOptions o = quick_options();
     o.force = GraspForce::low;
     o.wrap_seconds = 0.4;
+    o.unwrapped_trial = false;  // the keyframes reported are the last trial's: the wrapped one
     std::optional<double> first;
     o.trace = [&](const AdjustTraceStep& t) {
       if (!first) first = t.step.time;
