@@ -22,8 +22,9 @@ namespace simbody_adjusted_recheck_test {  // each test file's own: unity batche
 using namespace wbgrasp;
 namespace fs = std::filesystem;
 
-// A done-when of issue 14, not met yet: 9 of the 10 keyframes of templates 1-5 hold from a reset;
-// the palm-side end keyframe keeps its bottle up but turns it 12 degrees (the limit is 10).
+// A done-when of issue 14, not met yet: 12 of the 14 keyframes of templates 1-6 hold from a reset;
+// the palm-side end keyframe keeps its bottle up but turns it 12 degrees (the limit is 10), and
+// the precision-side contact keyframe (adjusted at low force) lets its marker turn 27 degrees.
 // may_fail keeps `make test-all` green while it is open; its messages say what each keyframe did.
 // Remove may_fail when it passes.
 TEST_CASE("adjusted templates: every keyframe reset in a fresh world where it was held holds its object 2 s" *
@@ -34,7 +35,7 @@ TEST_CASE("adjusted templates: every keyframe reset in a fresh world where it wa
   for (const auto& e : fs::directory_iterator(fs::path(WBGRASP_SOURCE_DIR) / "examples" / "data" / "adjusted"))
     if (e.path().extension() == ".json") files.push_back(e.path());
   std::ranges::sort(files);
-  REQUIRE(files.size() >= 5);
+  REQUIRE(files.size() >= 6);
   int keyframes = 0;
   for (const fs::path& f : files) {
     const GraspSequence s = io::read_sequence(f).value();
