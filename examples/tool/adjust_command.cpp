@@ -235,7 +235,7 @@ int run_adjust(AdjustCommandOptions opt) {
   const PlacedObject placed = place_on_table(*m);
   // the object must stand clear of the robot at rest, where every world starts (demo record's
   // check): the start keyframe is the demonstration's first recorded state, which no adjustment
-  // world sets up (the arms of the two-hand template's start hover where a crate 40 cm wide
+  // world sets up (the arms of the two-hand template's start hover where a crate 38 cm wide
   // stands) and which execution replaces with its own start (9.1)
   if (!placeable_or_report(*robot, robot->neutral_configuration(), placed, opt.object)) return exit_bad_input;
 
