@@ -22,7 +22,8 @@
 // point and normal), atomically, feasible or not. By default the sequence is adjusted with the
 // hands at low force and, if that fails in the simulation, again at high (AdjustOptions::force),
 // then once more at that level without the wrap (AdjustOptions::unwrapped_trial);
-// --force low|high runs that level alone (and its unwrapped trial). Exit 0 feasible, 1 infeasible (the reason on stderr too), 2 bad input.
+// --force low|high runs that level alone (and its unwrapped trial). Exit 0 feasible, 1 infeasible
+// (the reason on stderr too), 2 bad input.
 #include <CLI/CLI.hpp>
 
 #include <chrono>

@@ -66,7 +66,7 @@ TEST_CASE(
   const SequenceAdjustment a = adjust_sequence(world, robot, object, palm_side(), o);
   CHECK_FALSE(a.feasible());
   CHECK(a.failure == AdjustFailure::contacts_not_made);  // nothing in the toy world touches the object
-  REQUIRE(a.trials.size() == 3);  // low and high with the wrap, then high without it
+  REQUIRE(a.trials.size() == 3);                         // low and high with the wrap, then high without it
   CHECK(a.trials[0].force == GraspForce::low);
   CHECK(a.trials[1].force == GraspForce::high);
   CHECK(a.trials[2].force == GraspForce::high);

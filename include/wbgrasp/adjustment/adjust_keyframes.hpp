@@ -383,7 +383,8 @@ inline std::vector<KeyframeContact> sampled_contacts(const DemoSample& s) {
 }
 
 /// Whether X lies past the re-anchoring thresholds (AdjustOptions::reanchor_distance, _rotation) from X_rest.
-inline bool moved_from(const RigidTransform<double>& X, const RigidTransform<double>& X_rest, const AdjustOptions& opt) {
+inline bool moved_from(const RigidTransform<double>& X, const RigidTransform<double>& X_rest,
+                       const AdjustOptions& opt) {
   return (X.p - X_rest.p).norm() > opt.reanchor_distance ||
          Eigen::AngleAxisd(Mat3<double>(X_rest.R.transpose() * X.R)).angle() > opt.reanchor_rotation;
 }
@@ -479,10 +480,11 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   std::string_view stage = "drive";
   int iteration = 0;
   if (opt.trace) controller.observe([&](const ControlStep& c) { opt.trace(AdjustTraceStep{0, stage, iteration, c}); });
+  const auto reset_at_keyframe = [&] { world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO); };
   if (start)
     world.restore(*start);
   else
-    world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO);
+    reset_at_keyframe();
   // ours: gravity stays on while the keyframe wants the object on the table (without it the table
   // gives no friction and the fingers turn the object for ever), and when the drive starts from the
   // previous keyframe's held grasp: the drive is then a move of a held object, as in execution
@@ -524,7 +526,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     out.wrap_push = (s.X_WO.p - k.X_WO.p).norm();
     if (out.wrap_push > opt.wrap_max_push) {
       retried += world.time() - t0;
-      world.reset(with_open_hands(robot, k.q, k.hands), k.X_WO);
+      reset_at_keyframe();
       world.set_gravity(on_table);
       controller.restart();
       out.wrap_undone = true;
