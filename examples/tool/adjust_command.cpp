@@ -66,6 +66,18 @@ Json parts_json(std::span<const BodyPart> parts) {
   return j;
 }
 
+/// The unweighted terms of the 7.1 cost at the winner (KeyframeCostTerms), and their weighted sum.
+Json terms_json(const KeyframeCostTerms& t) {
+  return {{"arm", t.arm},
+          {"object_position", t.object_position},
+          {"object_orientation", t.object_orientation},
+          {"contact_position", t.contact_position},
+          {"contact_orientation", t.contact_orientation},
+          {"contact_distance", t.contact_distance},
+          {"penetration", t.penetration},
+          {"table", t.table}};
+}
+
 Json keyframe_json(const KeyframeAdjustment& a) {
   Json methods = Json::array();
   for (const MethodOutcome& m : a.minimization.methods)
@@ -101,6 +113,7 @@ Json keyframe_json(const KeyframeAdjustment& a) {
                 {"winner", a.minimization.winner},
                 {"cost", a.minimization.terms.total},
                 {"deepest_collision", a.minimization.terms.deepest},
+                {"terms", terms_json(a.minimization.terms)},
                 {"evaluations", a.minimization.evaluations}}},
               {"simulated_seconds", a.simulated_seconds},
               {"wall_seconds", a.wall_seconds}};

@@ -1,6 +1,7 @@
 // The first keyframe with contact keeps the object at its resting pose (7.1); its contacts,
 // recorded where the demonstration's hand had already moved the object, are moved onto the object
-// at rest (detail::reanchor_contacts).
+// at rest (detail::reanchor_contacts), and its table contacts are the object's own at rest
+// (detail::resting_table_contacts), not the template object's mapped ones.
 #include <doctest/doctest.h>
 
 #include <numbers>
@@ -81,6 +82,87 @@ TEST_CASE("reanchor_contacts: an object that has not moved keeps its contacts") 
   CHECK((k.contacts[0].p_O - before.contacts[0].p_O).norm() < 1e-12);
   CHECK((k.contacts[0].n_O - before.contacts[0].n_O).norm() < 1e-12);
   CHECK((k.contacts[0].R_PO - before.contacts[0].R_PO).norm() < 1e-12);
+}
+
+TEST_CASE("resting_table_contacts: a lying club touches the table at both ends of its line and a box at its corners") {
+  ObjectModel club;
+  club.primitives = {Cylinder{0.016, 0.45}};
+  club.placement.rpy = Vec3<double>(std::numbers::pi / 2, 0, 0);  // lying along the world's y
+  ObjectModel box;
+  box.primitives = {Box{Vec3<double>(0.25, 0.1, 0.15)}};
+  // the club's: its rim samples within the tolerance at each end, the box's its four corners;
+  // both span the length that rests on the table
+  for (const auto& [m, length] : {std::pair{club, 0.9}, std::pair{box, 0.5}}) {
+    const PlacedObject object = place_on_table(m);
+    const RigidTransform<double> X = object.X_WO();
+    const std::vector<KeyframeContact> cs = detail::resting_table_contacts(object, X);
+    REQUIRE(cs.size() >= 2);
+    CHECK(cs.size() <= 4);
+    double span = 0;
+    for (const KeyframeContact& a : cs)
+      for (const KeyframeContact& b : cs) span = std::max(span, (a.p_O - b.p_O).norm());
+    CHECK(span >= length - 1e-3);
+    for (const KeyframeContact& c : cs) {
+      CHECK(c.part == BodyPart::table);
+      const Vec3<double> p_W = X * c.p_O;
+      CHECK(std::abs(p_W.z()) < 1e-9);                                   // on the table top
+      CHECK((c.p_P - p_W).norm() < 1e-9);                                // the table's point under it
+      CHECK((X.R * c.n_O - Vec3<double>(0, 0, -1)).norm() < 1e-12);      // out of the object, down
+      CHECK((c.R_PO - X.R).norm() < 1e-12);                              // the table's frame is the world's
+      CHECK(std::abs(c.distance) < 1e-9);
+      // a point of the object's surface
+      const RigidTransform<double> X_WM = object.X_WM;
+      CHECK(std::abs(nearest_point(object.model, X_WM, p_W).signed_distance) < 1e-6);
+    }
+    // posed elsewhere (lifted 3 mm), the same object points with the table points under them on
+    // the table top, 3 mm away
+    RigidTransform<double> Y = X;
+    Y.p += Vec3<double>(0.05, -0.02, 0.003);
+    const std::vector<KeyframeContact> moved = detail::resting_table_contacts(object, Y);
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      CHECK((moved[i].p_O - cs[i].p_O).norm() < 1e-12);
+      CHECK((moved[i].p_P - (Y * cs[i].p_O - Vec3<double>(0, 0, 0.003))).norm() < 1e-9);
+      CHECK(moved[i].p_P.z() == 0);
+      CHECK(moved[i].distance == doctest::Approx(0.003));
+    }
+  }
+}
+
+TEST_CASE("rest_on_table_contacts: the mapped table contacts give way to the object's own, deepened as they were") {
+  ObjectModel m;
+  m.primitives = {Cylinder{0.016, 0.45}};
+  m.placement.rpy = Vec3<double>(std::numbers::pi / 2, 0, 0);
+  const PlacedObject object = place_on_table(m);
+  const RigidTransform<double> X = object.X_WO();
+  // the template's: 14 cm from where this object rests, one deepened by 7.2.2
+  Keyframe k;
+  KeyframeContact far;
+  far.part = BodyPart::table;
+  far.p_O = Vec3<double>(0, -0.018, 0.33);
+  far.p_P = X * far.p_O + Vec3<double>(0.14, 0, 0);
+  k.contacts = {far, far};
+  k.contacts[1].desired_distance = -0.004;
+  k.contacts.push_back(contact_near(object, X, object.com_W() + Vec3<double>(0, 0.1, 0.05), Mat3<double>::Identity(),
+                                    BodyPart::left_upper_arm));
+  const KeyframeContact arm = k.contacts.back();
+  detail::rest_on_table_contacts(k, object, X);
+  int table = 0;
+  for (const KeyframeContact& c : k.contacts) {
+    if (c.part != BodyPart::table) continue;
+    ++table;
+    CHECK((c.p_P - X * c.p_O).norm() < 1e-9);
+    CHECK(c.desired() == doctest::Approx(-0.004));
+  }
+  CHECK(table == static_cast<int>(detail::resting_table_contacts(object, X).size()));
+  CHECK(k.contacts.size() == static_cast<std::size_t>(table) + 1);  // the arm's contact kept
+  CHECK(std::ranges::count_if(k.contacts, [](const KeyframeContact& c) { return c.part == BodyPart::left_upper_arm; }) ==
+        1);
+
+  // a keyframe without table contacts (the object held off the table) gains none
+  Keyframe held;
+  held.contacts.push_back(arm);
+  detail::rest_on_table_contacts(held, object, X);
+  CHECK(held.contacts.size() == 1);
 }
 
 }  // namespace adjustment_reanchor_contacts_test

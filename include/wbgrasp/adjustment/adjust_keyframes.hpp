@@ -10,7 +10,8 @@
 //      Nelder-Mead, our simulated annealer); the lowest value wins. The first keyframe with a robot
 //      part touching keeps the object at its real resting pose (it has not moved yet), its contacts
 //      moved onto the object there when the recording's object had moved already
-//      (detail::reanchor_contacts, AdjustOptions::reanchor_distance).
+//      (detail::reanchor_contacts, AdjustOptions::reanchor_distance), its table contacts the
+//      object's own at rest (detail::resting_table_contacts).
 //   2. making contact (7.2): the world reset there without gravity (ours: with gravity while the
 //      keyframe wants the object on the table, whose friction then holds it, and when it starts from
 //      the previous keyframe's held grasp, see adjust_sequence), the hands commanded to wrap with
@@ -91,6 +92,7 @@
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/nearest_point.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
+#include "wbgrasp/geometry/resting_pose.hpp"
 #include "wbgrasp/optimization/levenberg_marquardt.hpp"
 #include "wbgrasp/optimization/nlopt_minimizer.hpp"
 #include "wbgrasp/optimization/simulated_annealing.hpp"
@@ -258,7 +260,7 @@ struct AdjustOptions {
   /// servo's tracking and the squeeze that friction needs (the two-hand carton at 6 kg needs 88 %
   /// of the shoulder flexion's effort against gravity alone, and saturates; at 1 kg, 42 %)
   double too_heavy_static_share = 0.85;
-  double unreachable_distance = 0.03;  ///< m
+  double unreachable_distance = 0.05;  ///< m
   double unresolved_depth = 0.005;     ///< m beyond a collision's allowance
   /// The first keyframe with contact has its contacts moved onto the object at rest
   /// (detail::reanchor_contacts) when its recorded object pose is farther than this from the
@@ -410,6 +412,50 @@ inline void reanchor_contacts(Keyframe& k, const PlacedObject& object, const Rig
     if (h.contact) move(*h.contact);
 }
 
+/// The object's contacts with the table at rest, posed at X_WO: one per corner of rest_on_table's
+/// support polygon (the ends of a lying cylinder's line, a sphere's one point), each the object's
+/// point that touches the table top at rest, its normal the downward one at rest, the table point
+/// under it on the table top (the table's frame is the world's), the distance between the two (0
+/// at rest). For the first keyframe with contact, whose object is fixed
+/// at rest: a mapped keyframe's table contacts keep the template object's points on the template's
+/// table (the new club's two sat 45 and 56 cm apart on table and object, 10-14 cm from where it
+/// rests), which no pose of the object meets; phase 1 of the grasp controller, fitting them, aimed
+/// the club 33 cm from where it lay and the hand dragged it away.
+inline std::vector<KeyframeContact> resting_table_contacts(const PlacedObject& object,
+                                                           const RigidTransform<double>& X_WO) {
+  const RestResult rest = rest_on_table(object.model);
+  const RigidTransform<double> X_OW_rest = (rest.X_WM * object.X_MO).inverse();
+  std::vector<KeyframeContact> out;
+  for (const Eigen::Vector2d& xy : rest.support_polygon) {
+    KeyframeContact c;
+    c.part = BodyPart::table;
+    c.p_O = X_OW_rest * Vec3<double>(xy.x(), xy.y(), 0);
+    c.n_O = X_OW_rest.R * Vec3<double>(0, 0, -1);
+    const Vec3<double> p_W = X_WO * c.p_O;
+    c.p_P = Vec3<double>(p_W.x(), p_W.y(), 0);
+    c.distance = p_W.z();
+    c.R_PO = X_WO.R;
+    out.push_back(c);
+  }
+  return out;
+}
+
+/// k's table contacts replaced by the object's at rest, posed at X_WO (resting_table_contacts),
+/// with the deepest desired distance of those they replace (7.2.2 deepens a table contact too); a
+/// keyframe without table contacts keeps none.
+inline void rest_on_table_contacts(Keyframe& k, const PlacedObject& object, const RigidTransform<double>& X_WO) {
+  const auto on_table = [](const KeyframeContact& c) { return c.part == BodyPart::table; };
+  std::optional<double> desired;
+  for (const KeyframeContact& c : k.contacts)
+    if (on_table(c)) desired = desired ? std::min(*desired, c.desired()) : c.desired();
+  if (!desired) return;
+  std::erase_if(k.contacts, on_table);
+  for (KeyframeContact c : resting_table_contacts(object, X_WO)) {
+    c.desired_distance = *desired;
+    k.contacts.push_back(c);
+  }
+}
+
 }  // namespace detail
 
 /// Adjusts one keyframe (file comment) in `world`, which it resets.
@@ -429,6 +475,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   Keyframe k = mapped;
   if (fix_object) {
     if (detail::moved_from(mapped.X_WO, X_fixed, opt)) detail::reanchor_contacts(k, object, mapped.X_WO, X_fixed);
+    detail::rest_on_table_contacts(k, object, X_fixed);
     k.X_WO = X_fixed;
   }
   k.avoid_table =
@@ -504,6 +551,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   const auto rerecord_and_minimize = [&](const detail::DemoSample& s, std::span<const BodyPart> parts) {
     const std::vector<KeyframeContact> now = detail::sampled_contacts(s);
     for (BodyPart p : parts) detail::replace_part_contacts(k, p, now);
+    if (fix_object) detail::rest_on_table_contacts(k, object, s.X_WO);
     targets = keyframe_targets(k);
     const KeyframeMinimization m = minimize_keyframe(robot, object, with_open_hands(robot, s.q, k.hands), s.X_WO,
                                                      targets, fix_object, opt.minimization);
