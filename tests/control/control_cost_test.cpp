@@ -1,6 +1,7 @@
 // The grasp controller's cost of both phases (detail::ControlCost): its residuals square to its
 // value; with the smoothing taken to zero, phase 2's form is the keyframe cost's terms 1 and 4
-// (collisions and the table off, the object fixed); the smoothed distance term; and
+// (collisions and the table off, the object fixed); phase 1's table term; the smoothed distance
+// term; and
 // Levenberg-Marquardt on phase 2 against the L-BFGS budget the controller used before it.
 #include <doctest/doctest.h>
 
@@ -55,7 +56,7 @@ TEST_CASE("ControlCost: residuals square to the value; phase 2's form is terms 1
   KeyframeCostWeights w;
   w.object_position = w.object_orientation = 0;
   detail::ControlCost<RobotModel> p2(robot, k.q, k, targets, {}, {}, k.X_WO, w, 1e-12);
-  CHECK(p2.residual_count() == 14 + 12 + 13 * static_cast<Eigen::Index>(targets.contacts.size()));
+  CHECK(p2.residual_count() == 14 + 12 + 13 * static_cast<Eigen::Index>(targets.contacts.size()) + 1);
 
   KeyframeCostOptions o;
   o.weights = w;
@@ -77,6 +78,37 @@ TEST_CASE("ControlCost: residuals square to the value; phase 2's form is terms 1
   }
   // the object pose follows nothing in phase 2: it is the fixed pose given
   CHECK((p2.object_pose(x).p - k.X_WO.p).norm() == 0);
+}
+
+TEST_CASE("ControlCost: phase 1's table term is the squared shortfall of the lowest point, for a table-avoiding target") {
+  const RobotModel& robot = humanoid();
+  const GraspSequence& s = palm_top();
+  const PlacedObject object = place_on_table(s.object);
+  const Keyframe& k = s.keyframes.back();  // the end keyframe: it avoids the table
+  const KeyframeTargets targets = keyframe_targets(k);
+  REQUIRE(targets.avoid_table);
+  KeyframeTargets on_table = targets;
+  on_table.avoid_table = false;
+  const KeyframeCostWeights w;
+  const double weight = 5e4, clearance = 0.03;
+  const detail::TableResidual table{&object.model, object.X_WO().inverse() * object.X_WM, clearance, weight};
+  const Eigen::VectorXd x = arm_vector(robot, k.q);
+  // no controlling part: the object stays at the pose given; at rest, 1 cm up, 5 cm up
+  for (double up : {0.0, 0.01, 0.05}) {
+    RigidTransform<double> X = object.X_WO();
+    X.p.z() += up;
+    detail::ControlCost<RobotModel> without(robot, k.q, k, targets, {}, {}, X, w, 0.001);
+    detail::ControlCost<RobotModel> with(robot, k.q, k, targets, {}, {}, X, w, 0.001, table);
+    detail::ControlCost<RobotModel> not_avoiding(robot, k.q, k, on_table, {}, {}, X, w, 0.001, table);
+    // the keyframe cost's linear term 6 as the oracle of the shortfall
+    KeyframeCostOptions o;
+    o.collisions = false;
+    KeyframeCost<RobotModel> oracle(robot, object, k.q, X, targets, false, o);
+    const double shortfall = oracle.terms(k.q, X).table;
+    CHECK(shortfall == doctest::Approx(std::max(0.0, clearance - up)).epsilon(1e-9));
+    CHECK(with(x) - without(x) == doctest::Approx(weight * shortfall * shortfall).epsilon(1e-9));
+    CHECK(not_avoiding(x) == doctest::Approx(without(x)).epsilon(1e-12));
+  }
 }
 
 TEST_CASE("ControlCost: Levenberg-Marquardt on phase 2 ends lower than L-BFGS's 300 evaluations, in fewer") {

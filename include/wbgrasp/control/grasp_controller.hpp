@@ -10,6 +10,7 @@
 //   4. phase 1 (7.4.1): minimises terms 1-4 of the keyframe cost (no collision term) over the 14
 //      arm angles, the object pose following the controlling parts (their current relative poses;
 //      with no controlling part the object stays where it is): the pose that best fits the target;
+//      ours: for a table-avoiding target also the table term, squared (table_weight);
 //   5. phase 2 (7.4.2): fixes the object a small step toward that pose (at most step_translation
 //      and step_rotation per period: the thesis's "slightly") and minimises
 //      terms 1 and 4 over the arm angles with the contacts at their desired distances: a desired
@@ -66,7 +67,15 @@ struct GraspControllerOptions {
   double step_rotation = 0.05;      ///< rad per period, likewise
   double max_lead = 0.03;           ///< m: how far phase 2's object pose may run ahead of the object
   double max_lead_rotation = 0.3;   ///< rad, likewise
-  KeyframeCostWeights weights{};    ///< terms 1-4 of both phases (the collision and table terms are not used)
+  KeyframeCostWeights weights{};    ///< terms 1-4 of both phases (their collision and table terms are not used)
+  /// Phase 1's table term for a table-avoiding target (the end and table-depart keyframes, 7.5),
+  /// ours: the squared shortfall of the object's lowest point below table_clearance, per m^2 (a
+  /// least-squares residual; 1 cm short costs 5, as the keyframe cost's linear term 6 does). Without
+  /// it phase 1 fits the object to the hand's current contacts alone: when the grasp has shifted, the
+  /// fitted pose tilts a long object, and the over-shoulder club, held at its table-depart target,
+  /// hung with its far end 4.6 mm above the table. 0: off
+  double table_weight = 5e4;
+  double table_clearance = 0.03;  ///< m: d_target of 7.5, as KeyframeCostOptions::table_clearance
   /// m: term 4c's smoothing in both phases (smoothed_contact_distance_cost; ours: the thesis's
   /// linear term has no curvature for a least-squares method to model)
   double distance_smoothing = 0.001;
@@ -119,7 +128,17 @@ namespace detail {
 /// X_WO_now = phase 2's step pose, and the object-pose weights 0.
 /// Term 4c is smoothed (smoothed_contact_distance_cost, GraspControllerOptions::distance_smoothing)
 /// so that both phases are smooth least-squares problems. Residuals: 14 arm angles, 3 object
-/// position, 9 object orientation, and per contact 3 position, 9 orientation and 1 distance.
+/// position, 9 object orientation, per contact 3 position, 9 orientation and 1 distance, and last
+/// the table's (TableResidual; 0 unless given one and the targets avoid the table).
+/// Phase 1's table term (GraspControllerOptions::table_weight): the object model, its model frame
+/// in the object frame, the clearance and the weight per m^2.
+struct TableResidual {
+  const ObjectModel* model = nullptr;
+  RigidTransform<double> X_OM;
+  double clearance = 0.03;
+  double weight = 0;
+};
+
 template <GraspingRobot R>
 class ControlCost {
   using traits = robot_traits<R>;
@@ -127,8 +146,10 @@ class ControlCost {
  public:
   ControlCost(const R& robot, const Eigen::VectorXd& q_now, const Keyframe& target, const KeyframeTargets& targets,
               std::span<const KeyframeContact> attached, std::span<const BodyPart> controlling,
-              const RigidTransform<double>& X_WO_now, const KeyframeCostWeights& w, double distance_smoothing)
-      : robot_(&robot),
+              const RigidTransform<double>& X_WO_now, const KeyframeCostWeights& w, double distance_smoothing,
+              const TableResidual& table = {})
+      : table_(table),
+        robot_(&robot),
         q_(q_now),
         q_target_(target.q),
         X_target_(target.X_WO),
@@ -154,7 +175,7 @@ class ControlCost {
     return object_pose_now();
   }
   [[nodiscard]] Eigen::Index residual_count() const {
-    return static_cast<Eigen::Index>(arm_.size()) + 12 + 13 * static_cast<Eigen::Index>(targets_->contacts.size());
+    return static_cast<Eigen::Index>(arm_.size()) + 12 + 13 * static_cast<Eigen::Index>(targets_->contacts.size()) + 1;
   }
   /// The residuals at arm angles x (the class comment's order); r must have residual_count() rows.
   void residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) {
@@ -182,6 +203,7 @@ class ControlCost {
       const double h = w_.contact_distance * smoothed_contact_distance_cost(c.desired(), c.desired() - e, delta_);
       r[i++] = std::copysign(std::sqrt(std::max(h, 0.0)), e);
     }
+    r[i++] = table_residual(X);
   }
   /// |residuals(x)|^2.
   double operator()(const Eigen::VectorXd& x) {
@@ -191,12 +213,19 @@ class ControlCost {
   }
 
  private:
+  /// sqrt(weight) times the lowest point's shortfall below the clearance, 0 above it or when off.
+  [[nodiscard]] double table_residual(const RigidTransform<double>& X) const {
+    if (!table_.model || !(table_.weight > 0) || !targets_->avoid_table) return 0;
+    const std::vector<PosedPrimitive<double>> prims = posed_primitives(*table_.model, X * table_.X_OM);
+    return std::sqrt(table_.weight) * std::max(0.0, table_.clearance - lowest_point_z<double>(prims));
+  }
   RigidTransform<double> object_pose_now() {
     const auto X = object_pose_from_parts(attached_, controlling_,
                                           [&](BodyPart p) { return traits::body_part_pose(*robot_, data_, p); });
     return X ? *X : X_now_;
   }
 
+  TableResidual table_;
   const R* robot_;
   Eigen::VectorXd q_, q_target_;
   RigidTransform<double> X_target_;
@@ -324,7 +353,8 @@ class GraspController {
 
     // phase 1: where the object should go
     detail::ControlCost<R> p1(*robot_, now.q, target, targets, attached, out.controlling, now.X_WO, options_.weights,
-                              options_.distance_smoothing);
+                              options_.distance_smoothing,
+                              {&object_->model, X_OM_, options_.table_clearance, options_.table_weight});
     const BoxBounds bounds = arm_bounds();
     const Eigen::VectorXd x0 = arm_vector(now.q);
     // ours: phase 1 starts from the better of the current arm angles (9.1) and its own last
