@@ -260,7 +260,11 @@ struct AdjustOptions {
   /// servo's tracking and the squeeze that friction needs (the two-hand carton at 6 kg needs 88 %
   /// of the shoulder flexion's effort against gravity alone, and saturates; at 1 kg, 42 %)
   double too_heavy_static_share = 0.85;
-  double unreachable_distance = 0.05;  ///< m
+  /// m: a robot part's contact farther than this from its target after minimisation is unreachable
+  /// (ours: at 3 cm the drum's left hand, 4.1 cm off, and the cutting board's right hand, 3.2 cm
+  /// off, were refused before the simulation, whose contact loop deepens and re-minimises, could try
+  /// them)
+  double unreachable_distance = 0.05;
   double unresolved_depth = 0.005;     ///< m beyond a collision's allowance
   /// The first keyframe with contact has its contacts moved onto the object at rest
   /// (detail::reanchor_contacts) when its recorded object pose is farther than this from the
