@@ -105,10 +105,10 @@ TEST_CASE("resting_table_contacts: a lying club touches the table at both ends o
     for (const KeyframeContact& c : cs) {
       CHECK(c.part == BodyPart::table);
       const Vec3<double> p_W = X * c.p_O;
-      CHECK(std::abs(p_W.z()) < 1e-9);                                   // on the table top
-      CHECK((c.p_P - p_W).norm() < 1e-9);                                // the table's point under it
-      CHECK((X.R * c.n_O - Vec3<double>(0, 0, -1)).norm() < 1e-12);      // out of the object, down
-      CHECK((c.R_PO - X.R).norm() < 1e-12);                              // the table's frame is the world's
+      CHECK(std::abs(p_W.z()) < 1e-9);                               // on the table top
+      CHECK((c.p_P - p_W).norm() < 1e-9);                            // the table's point under it
+      CHECK((X.R * c.n_O - Vec3<double>(0, 0, -1)).norm() < 1e-12);  // out of the object, down
+      CHECK((c.R_PO - X.R).norm() < 1e-12);                          // the table's frame is the world's
       CHECK(std::abs(c.distance) < 1e-9);
       // a point of the object's surface
       const RigidTransform<double> X_WM = object.X_WM;
@@ -128,7 +128,7 @@ TEST_CASE("resting_table_contacts: a lying club touches the table at both ends o
   }
 }
 
-TEST_CASE("rest_on_table_contacts: the mapped table contacts give way to the object's own, deepened as they were") {
+TEST_CASE("rest_on_table_contacts: the mapped table contacts give way to the object's own and keep their depth") {
   ObjectModel m;
   m.primitives = {Cylinder{0.016, 0.45}};
   m.placement.rpy = Vec3<double>(std::numbers::pi / 2, 0, 0);
@@ -155,8 +155,8 @@ TEST_CASE("rest_on_table_contacts: the mapped table contacts give way to the obj
   }
   CHECK(table == static_cast<int>(detail::resting_table_contacts(object, X).size()));
   CHECK(k.contacts.size() == static_cast<std::size_t>(table) + 1);  // the arm's contact kept
-  CHECK(std::ranges::count_if(k.contacts, [](const KeyframeContact& c) { return c.part == BodyPart::left_upper_arm; }) ==
-        1);
+  CHECK(std::ranges::count_if(k.contacts,
+                              [](const KeyframeContact& c) { return c.part == BodyPart::left_upper_arm; }) == 1);
 
   // a keyframe without table contacts (the object held off the table) gains none
   Keyframe held;

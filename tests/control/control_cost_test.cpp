@@ -80,7 +80,8 @@ TEST_CASE("ControlCost: residuals square to the value; phase 2's form is terms 1
   CHECK((p2.object_pose(x).p - k.X_WO.p).norm() == 0);
 }
 
-TEST_CASE("ControlCost: phase 1's table term is the squared shortfall of the lowest point, for a table-avoiding target") {
+TEST_CASE(
+    "ControlCost: phase 1's table term is the squared shortfall of the lowest point for a table-avoiding target") {
   const RobotModel& robot = humanoid();
   const GraspSequence& s = palm_top();
   const PlacedObject object = place_on_table(s.object);

@@ -265,7 +265,7 @@ struct AdjustOptions {
   /// off, were refused before the simulation, whose contact loop deepens and re-minimises, could try
   /// them)
   double unreachable_distance = 0.05;
-  double unresolved_depth = 0.005;     ///< m beyond a collision's allowance
+  double unresolved_depth = 0.005;  ///< m beyond a collision's allowance
   /// The first keyframe with contact has its contacts moved onto the object at rest
   /// (detail::reanchor_contacts) when its recorded object pose is farther than this from the
   /// resting pose (below, the recording's own contacts stand: over-shoulder's club had moved 30 mm
