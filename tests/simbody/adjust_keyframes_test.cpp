@@ -53,25 +53,23 @@ TEST_CASE(
   CHECK(end.keyframe.X_WO.p.z() > a.sequence.keyframes[1].X_WO.p.z() + 0.05);
 }
 
-// AdjustOptions::force: by default the trials of 9.3, low force and then high. At low force the
-// palm presses the jar onto the table while the fingers barely touch its side, and the jar stays on
-// the table when the hand lifts; at high the thumb's base presses its side and the lift holds.
-TEST_CASE("adjust_sequence: the palm-top jar stays on the table in the low-force trial and lifts in the high one" *
+// AdjustOptions::force: by default the trials of 9.3, low force first and high only when that
+// failed in the simulation. The palm-top jar now lifts at low force, so no high trial runs (before
+// the first keyframe's table contacts were the jar's own at rest, the controller's target was off
+// the jar, the palm pressed it onto the table and only the high trial lifted it).
+TEST_CASE("adjust_sequence: the palm-top jar lifts in the low-force trial and no high one runs" *
           doctest::test_suite("physics-long")) {
   const SequenceAdjustment a = adjust_template("3-palm-top");
-  REQUIRE(a.trials.size() == 2);
+  REQUIRE(a.trials.size() == 1);
   CHECK(a.trials[0].force == GraspForce::low);
-  CHECK(a.trials[0].failure == AdjustFailure::on_table);
-  CHECK(a.trials[0].failed_keyframe == 1);
-  CHECK(a.trials[1].force == GraspForce::high);
+  CHECK(a.trials[0].wrapped);
   CHECK(a.feasible());
   REQUIRE(a.sequence.keyframes.size() == 3);
   CHECK(a.keyframes.back().hold_height > AdjustOptions{}.table_height_after_hold);
-  CHECK(a.sequence.keyframes.back().hands[index_of(Side::right)].force == GraspForce::high);
 }
 
-// The first done-when of issue 14, not met yet (templates 1-5 pass; 6 and 7 stop: the club does not
-// reach the shoulder, the sign is not lifted off the table): may_fail keeps `make test-all` green
+// The first done-when of issue 14, not met yet (templates 1-6 pass; 7 stops: the sign is not lifted
+// off the table at its table-depart keyframe): may_fail keeps `make test-all` green
 // while it is open; its messages say where each template stops. Remove may_fail when it passes.
 TEST_CASE("adjust_sequence: every template on its own object is feasible with the thesis's keyframe counts" *
           doctest::test_suite("slow") * doctest::may_fail()) {
