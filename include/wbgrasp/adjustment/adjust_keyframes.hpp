@@ -277,9 +277,8 @@ struct AdjustOptions {
   /// raises it to high). nullopt: adjust_sequence runs execution's two trials (9.3), the whole
   /// sequence at low and, when that fails in the simulation, again at high; a level: that trial
   /// alone. Ours: the thesis does not say which level adjustment uses. Neither level suits every
-  /// grasp: at low the palm-top jar's thumb base never reaches the jar's side (1 N per finger) and
-  /// the jar stays on the table when the hand lifts; at high (3 N) the palm-side bottle is pushed
-  /// over while the hand closes, and the grip on it forms only at low.
+  /// grasp: at high (3 N per finger) the palm-side bottle is pushed over while the hand closes, and
+  /// the grip on it forms only at low (1 N); the palm-top jar once lifted only at high.
   std::optional<GraspForce> force;
   /// s of simulated time the hands wrap, the arms held at the keyframe, after a reset and before
   /// the first drive (7.2: set up, wrap, settle, re-record, re-minimise); 0: the controller drives
