@@ -1,6 +1,8 @@
 // adapt_candidates and map_sequence (thesis 6.2-6.6) on the shipped templates: a template matched
 // with its own object, and with its own mirror image through the flipped template, maps every
-// contact onto itself; mapped contacts lie on the new object; contacts on left-out primitives are
+// contact onto itself; the template's first touch finds its object at rest, so the over-shoulder
+// lumber lying on the robot's right is taken by the right hand; mapped contacts lie on the new
+// object; contacts on left-out primitives are
 // counted; and with the shipped labels and learned coefficients every example and training
 // object's best candidate is acceptable or optimal (the thesis's 35 of 35, 6.8.1).
 #include <doctest/doctest.h>
@@ -10,6 +12,7 @@
 #include "wbgrasp/adaptation/adapt.hpp"
 #include "wbgrasp/io/adaptation_json.hpp"
 #include "wbgrasp/io/database_json.hpp"
+#include "wbgrasp/io/object_json.hpp"
 #include "wbgrasp/io/robot_json.hpp"
 #include "wbgrasp/io/sequence_json.hpp"
 
@@ -73,9 +76,11 @@ TEST_CASE("adapt: a template matched with its own object, primitive for primitiv
   // surface nearest to it (recorded contacts lie off the surface by their penetration or gap).
   // Whole multi-primitive groups do not map onto themselves: a point goes through the group's
   // bounding box (6.3, Figure 6.9), so they are not the identity.
+  // Itself: the template as adaptation maps it, its object at rest at the first touch
+  // (at_rest_at_first_touch; palm-side's bottle and under-arm's sign had moved by then).
   for (const std::string name : {"3-palm-top", "4-palm-side", "7-under-arm"}) {
     CAPTURE(name);
-    const GraspSequence t = templ(name);
+    const GraspSequence t = at_rest_at_first_touch(templ(name));
     const PlacedObject o = place_on_table(t.object);
     const Adaptation a = adapt_candidates(robot(), t, o, shipped_coefficients());
     const std::string each = o.model.primitives.size() == 1 ? "[0]" : "[0][1]";
@@ -116,6 +121,63 @@ TEST_CASE("adapt: a template matched with its own object, primitive for primitiv
     // the start keyframe's object pose is the new object's start pose
     CHECK((mapped.keyframes.front().X_WO.p - o.X_WO().p).norm() < 1e-12);
   }
+}
+
+TEST_CASE("at_rest_at_first_touch: the over-shoulder club's roll before the first touch is taken out") {
+  // The club rolled 93 degrees about its axis and moved 30 mm while the recorded grasp closed. Taken
+  // out, the first touch's object pose is the start, and every contact from there on lands on the
+  // surface at most that move from where it was in the world (the roll, a symmetry of a cylinder
+  // about its axis, moves nothing), each part keeping its turn in the world.
+  const GraspSequence recorded = templ("6-over-shoulder");
+  const GraspSequence t = at_rest_at_first_touch(recorded);
+  const std::size_t first = first_touch(recorded).value();
+  REQUIRE(first == 1);
+  CHECK(moved_from(recorded.keyframes[first].X_WO, recorded.keyframes.front().X_WO));
+  CHECK(t.keyframes[first].X_WO.p == recorded.keyframes.front().X_WO.p);
+  CHECK(t.keyframes[first].X_WO.R == recorded.keyframes.front().X_WO.R);
+  const PlacedObject club = place_on_table(t.object);
+  const double move = (recorded.keyframes[first].X_WO.p - recorded.keyframes.front().X_WO.p).norm();
+  CHECK(move == doctest::Approx(0.030).epsilon(0.1));
+  int checked = 0;
+  for (std::size_t k = first; k < t.keyframes.size(); ++k) {
+    CAPTURE(k);
+    const Keyframe &a = recorded.keyframes[k], &b = t.keyframes[k];
+    auto same_in_world = [&](const KeyframeContact& c0, const KeyframeContact& c1) {
+      // the recorded point lies off the surface by its gap or penetration; the projection removes it
+      CHECK((a.X_WO * c0.p_O - b.X_WO * c1.p_O).norm() <= move + surface_distance(club, c0.p_O) + 1e-9);
+      CHECK(surface_distance(club, c1.p_O) < 1e-9);
+      CHECK((a.X_WO.R * c0.R_PO.transpose() - b.X_WO.R * c1.R_PO.transpose()).norm() < 1e-9);  // the part's turn
+      CHECK(c0.desired() == c1.desired());
+      ++checked;
+    };
+    for (std::size_t i = 0; i < a.contacts.size(); ++i) same_in_world(a.contacts[i], b.contacts[i]);
+    for (Side s : both_sides)
+      if (a.hands[index_of(s)].contact) same_in_world(*a.hands[index_of(s)].contact, *b.hands[index_of(s)].contact);
+  }
+  CHECK(checked >= 6);  // the hand's knuckle in three keyframes, the shoulder in two, the table once
+  // keyframes before the first touch, and a template that did not move, are left as they were
+  CHECK(t.keyframes.front().contacts.front().p_O == recorded.keyframes.front().contacts.front().p_O);
+  const GraspSequence palm_top = templ("3-palm-top");
+  const GraspSequence same = at_rest_at_first_touch(palm_top);
+  for (std::size_t k = 0; k < palm_top.keyframes.size(); ++k)
+    for (std::size_t i = 0; i < palm_top.keyframes[k].contacts.size(); ++i)
+      CHECK(same.keyframes[k].contacts[i].p_O == palm_top.keyframes[k].contacts[i].p_O);
+}
+
+TEST_CASE("adapt: the over-shoulder lumber lying on the robot's right is taken by the right hand") {
+  // With the club's roll left in the template, the lumber (a box) inherited it: the mapped hand sat
+  // beside a side face with its fingers pointing into the table, the arm fit scored that, and the
+  // flipped template (the left hand, reaching across the body) ranked first.
+  const PlacedObject lumber = place_on_table(io::read_object(data / "objects" / "examples" / "6-lumber.json").value());
+  REQUIRE(lumber.X_WO().p.x() > 0.1);  // on the right
+  const Adaptation a = adapt_candidates(robot(), templ("6-over-shoulder"), lumber, shipped_coefficients());
+  REQUIRE(a.best());
+  CHECK_FALSE(a.best()->match.flipped);
+  const GraspSequence m = map_sequence(robot(), templ("6-over-shoulder"), lumber, a.best()->match);
+  CHECK(m.keyframes[1].hands[index_of(Side::right)].contact.has_value());
+  CHECK_FALSE(m.keyframes[1].hands[index_of(Side::left)].contact.has_value());
+  // the first touch's guessed pose is the lumber at rest
+  CHECK((m.keyframes[1].X_WO.p - lumber.X_WO().p).norm() < 1e-12);
 }
 
 TEST_CASE("adapt: the flipped template matches the mirror image of its object, contacts mirrored onto it") {

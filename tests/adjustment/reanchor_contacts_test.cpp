@@ -1,6 +1,6 @@
 // The first keyframe with contact keeps the object at its resting pose (7.1); its contacts,
 // recorded where the demonstration's hand had already moved the object, are moved onto the object
-// at rest (detail::reanchor_contacts), and its table contacts are the object's own at rest
+// at rest (reanchor_contacts), and its table contacts are the object's own at rest
 // (detail::resting_table_contacts), not the template object's mapped ones.
 #include <doctest/doctest.h>
 
@@ -50,7 +50,7 @@ TEST_CASE("reanchor_contacts: a club turned about its axis and raised has its co
   k.hands[index_of(Side::right)].contact =
       contact_near(object, X_moved, axis_point + Vec3<double>(-0.03, 0.08, -0.1), R_WP, BodyPart::right_hand);
   const Keyframe before = k;
-  detail::reanchor_contacts(k, object, X_moved, X_rest);
+  reanchor_contacts(k, object, X_moved, X_rest);
 
   auto check = [&](const KeyframeContact& was, const KeyframeContact& now) {
     // a point of the turned club's side is a point of the resting club's side: the same world point
@@ -78,7 +78,7 @@ TEST_CASE("reanchor_contacts: an object that has not moved keeps its contacts") 
   k.contacts.push_back(contact_near(object, X, object.com_W() + Vec3<double>(0.2, 0.01, 0.02), Mat3<double>::Identity(),
                                     BodyPart::left_hand));
   const Keyframe before = k;
-  detail::reanchor_contacts(k, object, X, X);
+  reanchor_contacts(k, object, X, X);
   CHECK((k.contacts[0].p_O - before.contacts[0].p_O).norm() < 1e-12);
   CHECK((k.contacts[0].n_O - before.contacts[0].n_O).norm() < 1e-12);
   CHECK((k.contacts[0].R_PO - before.contacts[0].R_PO).norm() < 1e-12);

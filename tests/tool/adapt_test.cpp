@@ -301,9 +301,9 @@ TEST_CASE("adapt and learn: bad input exits 2 with one line naming the file or o
   TempDir t;
   spit(t.path / "neg.json", R"({"name": "b", "primitives": [{"shape": "sphere", "radius": -0.01}]})");
   std::string coefficients = slurp(shipped_coefficients);
-  const std::string zero = "\"collision\": 0,";
+  const std::string zero = "\"unscaled_object\": 0,";
   REQUIRE(coefficients.find(zero) != std::string::npos);
-  coefficients.replace(coefficients.find(zero), zero.size(), "\"collision\": -0.5,");
+  coefficients.replace(coefficients.find(zero), zero.size(), "\"unscaled_object\": -0.5,");
   spit(t.path / "negc.json", coefficients);
   spit(t.path / "labels.json", R"({"format": "wbgrasp-adaptation-labels", "version": 1, "group_sets": "contiguous-runs",
     "objects": [{"object": "x.json", "template": 1, "reason": "r", "optimal": [{"template_groups": "[0]"}],
@@ -319,7 +319,7 @@ TEST_CASE("adapt and learn: bad input exits 2 with one line naming the file or o
        "neg.json: primitives[0].radius: must be from 0.0005 to 0.6 m, got -0.01"},
       {{"adapt", pawn, "--template", "9", "--out", out}, "--template: Value 9 not in range 1 to 7"},
       {{"adapt", pawn, "--coefficients", (t.path / "negc.json").string(), "--out", out},
-       "negc.json: coefficients.collision: must be a coefficient >= 0, got -0.5"},
+       "negc.json: coefficients.unscaled_object: must be a coefficient >= 0, got -0.5"},
       {{"adapt", pawn, "--group-sets", "nonsense", "--out", out},
        "--group-sets: must be thesis, contiguous-runs or with-gaps, got \"nonsense\""},
       {{"learn", "--labels", (t.path / "labels.json").string(), "--out", out},
@@ -377,7 +377,7 @@ TEST_CASE("learn --leave-one-out: each object ranked by coefficients learned on 
   // the README's out-of-sample figure (beside the in-sample 35 of 35): the serving tray left out ranks an
   // unacceptable candidate first
   CHECK(r.out.find("leave-one-out (learned on 34, the left-out object ranked): best candidate acceptable or optimal "
-                   "for 34 of 35, optimal for 29") != std::string::npos);
+                   "for 34 of 35, optimal for 33") != std::string::npos);
   CHECK(r.out.find("unacceptable best when left out: serving-tray\n") != std::string::npos);
 }
 

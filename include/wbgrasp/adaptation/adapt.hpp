@@ -21,6 +21,15 @@
 // The candidate's arm fit (penalties 8 and 9) is computed at the first keyframe in which an arm
 // touches the object, with the new object at its start pose (6.4.3); identical mapped contacts
 // share one fit (a cache), which is most of the candidates of a multi-primitive object.
+//
+// The template's first touch, at rest (ours). A demonstration records its first touch once the
+// grasp has closed, and the hand may have moved the object by then (over-shoulder's club rolled 93
+// degrees about its axis). Its contacts are in the frame of the object as it then lay, while the
+// new object is fitted at rest: the club's roll, carried onto a box, put the over-shoulder
+// lumber's hand beside its side face with the fingers pointing into the table, and the fit scored
+// that. Both the candidates and the mapped sequence therefore use the template with that motion
+// taken out of its first touch and later keyframes (at_rest_at_first_touch,
+// demonstration/first_touch.hpp; AdaptOptions::at_rest).
 #pragma once
 
 #include <algorithm>
@@ -38,6 +47,7 @@
 #include "wbgrasp/adaptation/quality.hpp"
 #include "wbgrasp/adaptation/volume_ratios.hpp"
 #include "wbgrasp/concepts/robot.hpp"
+#include "wbgrasp/demonstration/first_touch.hpp"
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
 #include "wbgrasp/robot/robot_traits.hpp"  // the core's RobotModel as a GraspingRobot
@@ -49,6 +59,9 @@ struct AdaptOptions {
   MatchOptions match;                     ///< which group sets, and the flip
   VolumeSampleOptionsTpl<double> volume;  ///< the volume ratios' sampling
   ArmFitOptionsTpl<double> arm_fit;       ///< penalties 8 and 9
+  /// The template's first touch is taken with its object at rest (at_rest_at_first_touch) when it
+  /// had moved past this: see the file comment.
+  RestTolerance at_rest{};
 };
 
 /// One scored candidate (6.4).
@@ -159,15 +172,22 @@ struct MappedContact {
   double displacement = 0;  ///< |R_NT p_T - p_N|, lined-up object frames (6.4.2)
 };
 
+/// The point lands on the new group's surface (map_contact); where that lies inside another of the
+/// new object's primitives (a handle's end sunk in its board), on the object's surface nearest it.
 inline MappedContact map_one(const KeyframeContact& original, int primitive, const GroupMatch& m,
                              const std::vector<GroupShape>& shapes_T, const std::vector<GroupShape>& shapes_N,
-                             const PlacedObject& T) {
+                             const PlacedObject& T, const PlacedObject& N) {
   KeyframeContact c = m.flipped ? mirrored(original) : original;
   std::optional<std::size_t> g = m.template_groups.group_of(primitive);
   MappedContact r;
   r.left_out = !g.has_value();
   if (!g) g = nearest_group<double>(shapes_T, T.model, T.X_MO, primitive, c.p_O);
-  const NearestPoint<double> np = map_contact(shapes_T[*g], shapes_N[m.pairing[*g]], m.R_NT, c.p_O);
+  NearestPoint<double> np = map_contact(shapes_T[*g], shapes_N[m.pairing[*g]], m.R_NT, c.p_O);
+  if (N.model.primitives.size() > 1) {
+    const RigidTransform<double> X_OM = N.X_MO.inverse();
+    const NearestPoint<double> on = nearest_point(N.model, X_OM, np.point);
+    if (std::abs(on.signed_distance) > 1e-9) np = on;
+  }
   r.displacement = (m.R_NT * c.p_O - np.point).norm();
   c.p_O = np.point;
   c.n_O = np.normal;
@@ -206,12 +226,13 @@ inline std::vector<long long> arm_fit_key(const std::vector<KeyframeContact>& cs
 /// largest), into cand.salient_pair.
 inline std::vector<KeyframeContact> map_contacts(const GraspSequence& templ, const PreparedTemplate& T,
                                                  const GroupMatch& m, const std::vector<GroupShape>& shapes_T,
-                                                 const std::vector<GroupShape>& shapes_N, AdaptationCandidate& cand) {
+                                                 const std::vector<GroupShape>& shapes_N, const PlacedObject& N,
+                                                 AdaptationCandidate& cand) {
   std::vector<KeyframeContact> first;
   std::vector<bool> group_has_contact(m.template_groups.size(), false);
   for (const auto& ref : T.contacts) {
     if (ref.table) continue;
-    const MappedContact mc = map_one(contact_of(templ, ref), ref.primitive, m, shapes_T, shapes_N, T.placed);
+    const MappedContact mc = map_one(contact_of(templ, ref), ref.primitive, m, shapes_T, shapes_N, T.placed, N);
     cand.penalties[Penalty::contact_distance] += mc.displacement;
     if (mc.left_out)
       cand.penalties[Penalty::left_out_contacts] += 1;
@@ -252,9 +273,10 @@ inline void volume_penalties(const PreparedTemplate& T, const PlacedObject& obje
 /// distinct first-keyframe mapping (fits are cached by the mapped contacts).
 template <GraspingRobot R>
 requires std::same_as < robot_scalar_t<R>,
-double > [[nodiscard]] Adaptation adapt_candidates(const R& robot, const GraspSequence& templ,
+double > [[nodiscard]] Adaptation adapt_candidates(const R& robot, const GraspSequence& recorded,
                                                    const PlacedObject& object, const QualityCoefficients& c,
                                                    const AdaptOptions& opt = {}) {
+  const GraspSequence templ = at_rest_at_first_touch(recorded, opt.at_rest);
   Adaptation out;
   const detail::PreparedTemplate T = detail::prepare_template(templ, opt);
   out.first_arm_keyframe = T.first_arm_keyframe;
@@ -271,7 +293,7 @@ double > [[nodiscard]] Adaptation adapt_candidates(const R& robot, const GraspSe
     cand.match = m;
     const std::vector<GroupShape> shapes_T = detail::shapes_of(T.placed, m.template_groups, m.flipped);
     const std::vector<GroupShape> shapes_N = detail::shapes_of(object, m.object_groups, false);
-    const std::vector<KeyframeContact> first = detail::map_contacts(templ, T, m, shapes_T, shapes_N, cand);
+    const std::vector<KeyframeContact> first = detail::map_contacts(templ, T, m, shapes_T, shapes_N, object, cand);
     detail::volume_penalties(T, object, samples_N, m, cand);
     // penalties 8 and 9 (6.4.3, 6.4.4)
     if (T.first_arm_keyframe >= 0 && !first.empty()) {
@@ -308,8 +330,10 @@ double > [[nodiscard]] Adaptation adapt_candidates(const R& robot, const GraspSe
 /// adjustment decides the real pose.
 template <RobotKinematics R>
 requires std::same_as < robot_scalar_t<R>,
-double > [[nodiscard]] GraspSequence map_sequence(const R& robot, const GraspSequence& templ,
-                                                  const PlacedObject& object, const GroupMatch& m) {
+double > [[nodiscard]] GraspSequence map_sequence(const R& robot, const GraspSequence& recorded,
+                                                  const PlacedObject& object, const GroupMatch& m,
+                                                  const RestTolerance& at_rest = {}) {
+  const GraspSequence templ = at_rest_at_first_touch(recorded, at_rest);
   const PlacedObject T = place_on_table(templ.object);
   const std::vector<GroupShape> shapes_T = detail::shapes_of(T, m.template_groups, m.flipped);
   const std::vector<GroupShape> shapes_N = detail::shapes_of(object, m.object_groups, false);
@@ -331,13 +355,13 @@ double > [[nodiscard]] GraspSequence map_sequence(const R& robot, const GraspSeq
       std::swap(n.hands[0], n.hands[1]);
     }
     for (std::size_t i = 0; i < k.contacts.size(); ++i)
-      n.contacts[i] =
-          detail::map_one(k.contacts[i], primitive_of(T.model, T.X_MO, k.contacts[i].p_O), m, shapes_T, shapes_N, T)
-              .contact;
+      n.contacts[i] = detail::map_one(k.contacts[i], primitive_of(T.model, T.X_MO, k.contacts[i].p_O), m, shapes_T,
+                                      shapes_N, T, object)
+                          .contact;
     for (Side s : both_sides)
       if (const auto& h = k.hands[index_of(s)].contact)
         n.hands[index_of(m.flipped ? other(s) : s)].contact =
-            detail::map_one(*h, primitive_of(T.model, T.X_MO, h->p_O), m, shapes_T, shapes_N, T).contact;
+            detail::map_one(*h, primitive_of(T.model, T.X_MO, h->p_O), m, shapes_T, shapes_N, T, object).contact;
     // the object's pose: still at the start, or the start moved by the template's displacement
     RigidTransform<double> X_WT = k.X_WO;
     RigidTransform<double> X_WT0m = X_WT0;

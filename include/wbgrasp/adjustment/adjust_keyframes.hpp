@@ -10,7 +10,7 @@
 //      Nelder-Mead, our simulated annealer); the lowest value wins. The first keyframe with a robot
 //      part touching keeps the object at its real resting pose (it has not moved yet), its contacts
 //      moved onto the object there when the recording's object had moved already
-//      (detail::reanchor_contacts, AdjustOptions::reanchor_distance), its table contacts the
+//      (reanchor_contacts, demonstration/first_touch.hpp; AdjustOptions::reanchor_distance), its table contacts the
 //      object's own at rest (detail::resting_table_contacts).
 //   2. making contact (7.2): the world reset there without gravity (ours: with gravity while the
 //      keyframe wants the object on the table, whose friction then holds it, and when it starts from
@@ -89,6 +89,7 @@
 #include "wbgrasp/control/controlling_parts.hpp"
 #include "wbgrasp/control/grasp_controller.hpp"
 #include "wbgrasp/control/keyframe_cost.hpp"
+#include "wbgrasp/demonstration/first_touch.hpp"
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/nearest_point.hpp"
 #include "wbgrasp/geometry/placed_object.hpp"
@@ -267,7 +268,7 @@ struct AdjustOptions {
   double unreachable_distance = 0.05;
   double unresolved_depth = 0.005;  ///< m beyond a collision's allowance
   /// The first keyframe with contact has its contacts moved onto the object at rest
-  /// (detail::reanchor_contacts) when its recorded object pose is farther than this from the
+  /// (reanchor_contacts) when its recorded object pose is farther than this from the
   /// resting pose (below, the recording's own contacts stand: over-shoulder's club had moved 30 mm
   /// and turned 93 degrees, under-arm's sign 83 mm and 49 degrees, palm-side's bottle 12 mm and 7
   /// degrees; the others under 8 mm and 2 degrees)
@@ -387,34 +388,6 @@ inline std::vector<KeyframeContact> sampled_contacts(const DemoSample& s) {
   return out;
 }
 
-/// Whether X lies past the re-anchoring thresholds (AdjustOptions::reanchor_distance, _rotation) from X_rest.
-inline bool moved_from(const RigidTransform<double>& X, const RigidTransform<double>& X_rest,
-                       const AdjustOptions& opt) {
-  return (X.p - X_rest.p).norm() > opt.reanchor_distance ||
-         Eigen::AngleAxisd(Mat3<double>(X_rest.R.transpose() * X.R)).angle() > opt.reanchor_rotation;
-}
-
-/// Moves the contacts of k, recorded with the object at X_from, onto the object at X_to: each
-/// contact's object point goes to the surface point of the object at X_to nearest to where it was
-/// in the world, with that point's normal, and its relative orientation keeps the part's world
-/// orientation. For the first keyframe with contact, whose object is fixed at its resting pose: a
-/// demonstration records that keyframe when the hand first touches, by when the hand may already
-/// have moved the object (the over-shoulder club had turned 90 degrees about its axis and risen
-/// 11 mm; kept in the object's frame its contacts sat 9 cm from the hand).
-inline void reanchor_contacts(Keyframe& k, const PlacedObject& object, const RigidTransform<double>& X_from,
-                              const RigidTransform<double>& X_to) {
-  const RigidTransform<double> X_WM = X_to * (object.X_WO().inverse() * object.X_WM);
-  auto move = [&](KeyframeContact& c) {
-    const NearestPoint<double> np = nearest_point(object.model, X_WM, Vec3<double>(X_from * c.p_O));
-    c.p_O = X_to.inverse() * np.point;
-    c.n_O = X_to.R.transpose() * np.normal;
-    c.R_PO = Mat3<double>(c.R_PO * X_from.R.transpose() * X_to.R);
-  };
-  for (KeyframeContact& c : k.contacts) move(c);
-  for (HandState& h : k.hands)
-    if (h.contact) move(*h.contact);
-}
-
 /// The object's contacts with the table at rest, posed at X_WO: one per corner of rest_on_table's
 /// support polygon (the ends of a lying cylinder's line, a sphere's one point), each the object's
 /// point that touches the table top at rest, its normal the downward one at rest, the table point
@@ -477,7 +450,8 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   KeyframeAdjustment out;
   Keyframe k = mapped;
   if (fix_object) {
-    if (detail::moved_from(mapped.X_WO, X_fixed, opt)) detail::reanchor_contacts(k, object, mapped.X_WO, X_fixed);
+    if (moved_from(mapped.X_WO, X_fixed, {opt.reanchor_distance, opt.reanchor_rotation}))
+      reanchor_contacts(k, object, mapped.X_WO, X_fixed);
     detail::rest_on_table_contacts(k, object, X_fixed);
     k.X_WO = X_fixed;
   }
