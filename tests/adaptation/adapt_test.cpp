@@ -7,7 +7,9 @@
 // object's best candidate is acceptable or optimal (the thesis's 35 of 35, 6.8.1).
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "wbgrasp/adaptation/adapt.hpp"
 #include "wbgrasp/io/adaptation_json.hpp"
@@ -123,45 +125,66 @@ TEST_CASE("adapt: a template matched with its own object, primitive for primitiv
   }
 }
 
-TEST_CASE("at_rest_at_first_touch: the over-shoulder club's roll before the first touch is taken out") {
-  // The club rolled 93 degrees about its axis and moved 30 mm while the recorded grasp closed. Taken
-  // out, the first touch's object pose is the start, and every contact from there on lands on the
-  // surface at most that move from where it was in the world (the roll, a symmetry of a cylinder
-  // about its axis, moves nothing), each part keeping its turn in the world.
+TEST_CASE("at_rest_at_first_touch: the over-shoulder club rolled in the hand and the hand stayed") {
+  // The club rolled 93 degrees about its axis, and 28 mm along the table, while the recorded grasp
+  // closed. The first touch's pose becomes the start, and its contacts land on the club there at
+  // most that move from where they were in the world, each part keeping its turn; later keyframes
+  // are as recorded.
   const GraspSequence recorded = templ("6-over-shoulder");
   const GraspSequence t = at_rest_at_first_touch(recorded);
   const std::size_t first = first_touch(recorded).value();
   REQUIRE(first == 1);
-  CHECK(moved_from(recorded.keyframes[first].X_WO, recorded.keyframes.front().X_WO));
-  CHECK(t.keyframes[first].X_WO.p == recorded.keyframes.front().X_WO.p);
-  CHECK(t.keyframes[first].X_WO.R == recorded.keyframes.front().X_WO.R);
-  const PlacedObject club = place_on_table(t.object);
-  const double move = (recorded.keyframes[first].X_WO.p - recorded.keyframes.front().X_WO.p).norm();
+  const Keyframe &a = recorded.keyframes[first], &b = t.keyframes[first];
+  CHECK(moved_from(a.X_WO, recorded.keyframes.front().X_WO));
+  CHECK(b.X_WO.p == recorded.keyframes.front().X_WO.p);
+  CHECK(b.X_WO.R == recorded.keyframes.front().X_WO.R);
+  const double move = (a.X_WO.p - recorded.keyframes.front().X_WO.p).norm();
   CHECK(move == doctest::Approx(0.030).epsilon(0.1));
+  const PlacedObject club = place_on_table(t.object);
   int checked = 0;
-  for (std::size_t k = first; k < t.keyframes.size(); ++k) {
-    CAPTURE(k);
-    const Keyframe &a = recorded.keyframes[k], &b = t.keyframes[k];
-    auto same_in_world = [&](const KeyframeContact& c0, const KeyframeContact& c1) {
-      // the recorded point lies off the surface by its gap or penetration; the projection removes it
-      CHECK((a.X_WO * c0.p_O - b.X_WO * c1.p_O).norm() <= move + surface_distance(club, c0.p_O) + 1e-9);
-      CHECK(surface_distance(club, c1.p_O) < 1e-9);
-      CHECK((a.X_WO.R * c0.R_PO.transpose() - b.X_WO.R * c1.R_PO.transpose()).norm() < 1e-9);  // the part's turn
-      CHECK(c0.desired() == c1.desired());
-      ++checked;
-    };
-    for (std::size_t i = 0; i < a.contacts.size(); ++i) same_in_world(a.contacts[i], b.contacts[i]);
-    for (Side s : both_sides)
-      if (a.hands[index_of(s)].contact) same_in_world(*a.hands[index_of(s)].contact, *b.hands[index_of(s)].contact);
+  auto same_in_world = [&](const KeyframeContact& c0, const KeyframeContact& c1) {
+    CHECK((a.X_WO * c0.p_O - b.X_WO * c1.p_O).norm() <= move + surface_distance(club, c0.p_O) + 1e-9);
+    CHECK(surface_distance(club, c1.p_O) < 1e-9);
+    CHECK((a.X_WO.R * c0.R_PO.transpose() - b.X_WO.R * c1.R_PO.transpose()).norm() < 1e-9);  // the part's turn
+    CHECK(c0.desired() == c1.desired());
+    ++checked;
+  };
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) same_in_world(a.contacts[i], b.contacts[i]);
+  REQUIRE(a.hands[index_of(Side::right)].contact);
+  same_in_world(*a.hands[index_of(Side::right)].contact, *b.hands[index_of(Side::right)].contact);
+  CHECK(checked == 2);  // the table and the hand's knuckle
+  // the knuckle's target is above the table top, where the recorded hand was (kept in the club's
+  // rolled frame at rest, it would be 9 cm from it)
+  const KeyframeContact& h = *b.hands[index_of(Side::right)].contact;
+  CHECK((b.X_WO * Vec3<double>(h.p_O + h.desired() * h.n_O)).z() > 0.02);
+  // other keyframes, and a template that did not move, are left as they were
+  for (std::size_t k : {std::size_t{0}, std::size_t{2}, std::size_t{3}}) {
+    CHECK(t.keyframes[k].X_WO.p == recorded.keyframes[k].X_WO.p);
+    CHECK(t.keyframes[k].contacts.front().p_O == recorded.keyframes[k].contacts.front().p_O);
   }
-  CHECK(checked >= 6);  // the hand's knuckle in three keyframes, the shoulder in two, the table once
-  // keyframes before the first touch, and a template that did not move, are left as they were
-  CHECK(t.keyframes.front().contacts.front().p_O == recorded.keyframes.front().contacts.front().p_O);
   const GraspSequence palm_top = templ("3-palm-top");
-  const GraspSequence same = at_rest_at_first_touch(palm_top);
+  const GraspSequence same_seq = at_rest_at_first_touch(palm_top);
   for (std::size_t k = 0; k < palm_top.keyframes.size(); ++k)
     for (std::size_t i = 0; i < palm_top.keyframes[k].contacts.size(); ++i)
-      CHECK(same.keyframes[k].contacts[i].p_O == palm_top.keyframes[k].contacts[i].p_O);
+      CHECK(same_seq.keyframes[k].contacts[i].p_O == palm_top.keyframes[k].contacts[i].p_O);
+}
+
+TEST_CASE("at_rest_at_first_touch: the under-arm sign tilted and lifted by its handle keeps its grip") {
+  // 49 degrees about an axis across the handle and 77 mm up: the hand carried it, so every contact
+  // keeps its place on the sign; only the first touch's pose becomes the start. (Projected onto the
+  // sign at rest from where they were in the world, the hand's contact slid 6 cm down the handle to
+  // its end in the board, with the knuckle 7 cm above: one finger pressed on the sign.)
+  const GraspSequence recorded = templ("7-under-arm");
+  const GraspSequence t = at_rest_at_first_touch(recorded);
+  const std::size_t first = first_touch(recorded).value();
+  CHECK(moved_from(recorded.keyframes[first].X_WO, recorded.keyframes.front().X_WO));
+  CHECK(t.keyframes[first].X_WO.p == recorded.keyframes.front().X_WO.p);
+  for (std::size_t k = first; k < t.keyframes.size(); ++k)
+    for (Side s : both_sides)
+      if (const auto& h = recorded.keyframes[k].hands[index_of(s)].contact)
+        CHECK(t.keyframes[k].hands[index_of(s)].contact->p_O == h->p_O);
+  for (std::size_t k = first + 1; k < t.keyframes.size(); ++k)
+    CHECK(t.keyframes[k].X_WO.p == recorded.keyframes[k].X_WO.p);
 }
 
 TEST_CASE("adapt: the over-shoulder lumber lying on the robot's right is taken by the right hand") {

@@ -374,11 +374,12 @@ TEST_CASE("learn --leave-one-out: each object ranked by coefficients learned on 
   CAPTURE(r.err);
   REQUIRE(r.code == 0);
   INFO(r.out);
-  // the README's out-of-sample figure (beside the in-sample 35 of 35): the serving tray left out ranks an
-  // unacceptable candidate first
+  // the README's out-of-sample figure, the in-sample one: every object left out still ranks an
+  // acceptable candidate first (the serving tray did not before the templates' first touches were
+  // taken at rest)
   CHECK(r.out.find("leave-one-out (learned on 34, the left-out object ranked): best candidate acceptable or optimal "
-                   "for 34 of 35, optimal for 33") != std::string::npos);
-  CHECK(r.out.find("unacceptable best when left out: serving-tray\n") != std::string::npos);
+                   "for 35 of 35, optimal for 33") != std::string::npos);
+  CHECK(r.out.find("unacceptable best when left out") == std::string::npos);
 }
 
 }  // namespace tool_adapt_test

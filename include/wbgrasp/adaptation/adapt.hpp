@@ -24,12 +24,14 @@
 //
 // The template's first touch, at rest (ours). A demonstration records its first touch once the
 // grasp has closed, and the hand may have moved the object by then (over-shoulder's club rolled 93
-// degrees about its axis). Its contacts are in the frame of the object as it then lay, while the
-// new object is fitted at rest: the club's roll, carried onto a box, put the over-shoulder
-// lumber's hand beside its side face with the fingers pointing into the table, and the fit scored
-// that. Both the candidates and the mapped sequence therefore use the template with that motion
-// taken out of its first touch and later keyframes (at_rest_at_first_touch,
-// demonstration/first_touch.hpp; AdaptOptions::at_rest).
+// degrees about its axis, under-arm's sign was tilted 49 degrees and lifted 77 mm by its handle).
+// Its contacts are in the frame of the object as it then lay, while the new object is fitted at
+// rest: the club's roll, carried onto a box, put the over-shoulder lumber's hand beside its side
+// face with the fingers pointing into the table, and the fit scored that. Both the candidates and
+// the mapped sequence therefore use the template with its first touch at rest
+// (at_rest_at_first_touch, demonstration/first_touch.hpp; AdaptOptions::at_rest): a roll of the
+// touched cylinder about its axis is taken out keeping the hand where it was, any other motion
+// was the hand's and the contacts keep their place on the object.
 #pragma once
 
 #include <algorithm>

@@ -8,9 +8,10 @@
 //      hands at their preshape's open angles) gives the initial guess; then the full cost, measured
 //      from that guess, by three methods from it (NLopt's SLSQP on finite differences, NLopt's
 //      Nelder-Mead, our simulated annealer); the lowest value wins. The first keyframe with a robot
-//      part touching keeps the object at its real resting pose (it has not moved yet), its contacts
-//      moved onto the object there when the recording's object had moved already
-//      (reanchor_contacts, demonstration/first_touch.hpp; AdjustOptions::reanchor_distance), its table contacts the
+//      part touching keeps the object at its real resting pose (it has not moved yet): the sequence is
+//      first taken with its object at rest at that keyframe when the recording's object had moved
+//      already (at_rest_at_first_touch, demonstration/first_touch.hpp; AdjustOptions::reanchor_distance),
+//      and its table contacts are the
 //      object's own at rest (detail::resting_table_contacts).
 //   2. making contact (7.2): the world reset there without gravity (ours: with gravity while the
 //      keyframe wants the object on the table, whose friction then holds it, and when it starts from
@@ -267,11 +268,12 @@ struct AdjustOptions {
   /// them)
   double unreachable_distance = 0.05;
   double unresolved_depth = 0.005;  ///< m beyond a collision's allowance
-  /// The first keyframe with contact has its contacts moved onto the object at rest
-  /// (reanchor_contacts) when its recorded object pose is farther than this from the
-  /// resting pose (below, the recording's own contacts stand: over-shoulder's club had moved 30 mm
-  /// and turned 93 degrees, under-arm's sign 83 mm and 49 degrees, palm-side's bottle 12 mm and 7
-  /// degrees; the others under 8 mm and 2 degrees)
+  /// The sequence's first touch is taken with its object at rest (at_rest_at_first_touch,
+  /// demonstration/first_touch.hpp) when its recorded pose is farther than this from the start
+  /// (over-shoulder's club had moved 30 mm and turned 93 degrees, under-arm's sign 83 mm and 49
+  /// degrees, palm-side's bottle 12 mm and 7 degrees; the others under 8 mm and 2 degrees); and a
+  /// first touch whose pose is still farther than this from the object's real rest has its contacts
+  /// moved onto the object there (reanchor_contacts)
   double reanchor_distance = 0.01;                        ///< m
   double reanchor_rotation = 5 * std::numbers::pi / 180;  ///< rad
   /// The grasping hands' force level from the first drive on (within a trial, a slip or a drop
@@ -842,6 +844,9 @@ SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const Plac
     for (Level& l : levels) l.wrap = false;
   else if (opt.unwrapped_trial)
     levels.push_back({levels.back().force, false});
+  // the recording's first touch with its object at rest, as adaptation maps it (a mapped sequence
+  // has it so already)
+  const GraspSequence seq = at_rest_at_first_touch(mapped, {opt.reanchor_distance, opt.reanchor_rotation});
   SequenceAdjustment out;
   std::vector<AdjustTrial> trials;
   for (const Level level : levels) {
@@ -849,7 +854,7 @@ SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const Plac
     AdjustOptions o = opt;
     o.force = level.force;
     if (!level.wrap) o.wrap_seconds = 0;
-    out = detail::adjust_sequence_trial(world, robot, object, mapped, o);
+    out = detail::adjust_sequence_trial(world, robot, object, seq, o);
     AdjustTrial t{level.force, level.wrap, out.failure, out.failed_keyframe, {}, 0, 0};
     if (!out.feasible()) t.detail = out.keyframes[static_cast<std::size_t>(out.failed_keyframe)].detail;
     for (const KeyframeAdjustment& k : out.keyframes) t.simulated_seconds += k.simulated_seconds;

@@ -11,18 +11,19 @@
 // lumber's mapped hand sat beside its side face, fingers pointing into the table, and the arm fit
 // (penalty 8) that ranks the candidates scored that pose.
 //
-// reanchor_contacts moves a keyframe's contacts onto the object at another pose, keeping each
-// part where it was in the world; at_rest_at_first_touch applies it to a sequence, so that its
-// first touch finds the object where it started: the motion the object made before that keyframe
-// (rho, in the object's frame) is taken out of it and of every later keyframe, each contact
-// projected onto the object at its new pose. For a roll of a cylinder about its axis the
-// projection is exact (a symmetry of the shape) and nothing moves in the world; otherwise each
-// contact lands on the surface point nearest to where it was.
+// at_rest_at_first_touch takes that motion out of the first touch, reading it as the demonstration
+// did it: a roll of a round part (a cylinder about its axis) turns freely in the fingers and rolls
+// along the table, so the object moved in the hand, which stayed where it was: the contacts are
+// moved onto the object at rest keeping each part where it was in the world (reanchor_contacts);
+// every other motion (the under-arm sign tilted 49 degrees and lifted 77 mm by its handle) the hand
+// carried, so the contacts keep their place on the object.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <numbers>
 #include <optional>
+#include <variant>
 
 #include "wbgrasp/demonstration/keyframe.hpp"
 #include "wbgrasp/geometry/nearest_point.hpp"
@@ -74,24 +75,54 @@ inline void reanchor_contacts(Keyframe& k, const PlacedObject& object, const Rig
   return std::nullopt;
 }
 
-/// seq with the object at rest at its first touch (file comment): when the object at the first
-/// touch lies past `tol` from the first keyframe's pose (the start), that motion rho (X_first =
-/// X_start rho) is taken out of the first touch and every later keyframe: pose X rho^-1, contacts
-/// re-anchored onto it. Otherwise seq unchanged.
+namespace detail {
+
+/// The first touch's hand knuckle contact point (else its first robot-part contact's), object frame.
+[[nodiscard]] inline std::optional<Vec3<double>> touch_point(const Keyframe& k) {
+  for (const HandState& h : k.hands)
+    if (h.contact) return h.contact->p_O;
+  for (const KeyframeContact& c : k.contacts)
+    if (role_of(c.part) != BodyPartRole::environment) return c.p_O;
+  return std::nullopt;
+}
+
+/// The angle of R's twist about the unit axis a (the swing-twist decomposition of its quaternion).
+[[nodiscard]] inline double twist_angle(const Mat3<double>& R, const Vec3<double>& a) {
+  const Eigen::Quaterniond q(R);
+  return 2 * std::atan2(q.vec().dot(a), q.w());
+}
+
+}  // namespace detail
+
+/// seq with the object at rest at its first touch (file comment). When the object at the first
+/// touch lies past `tol` from the start keyframe's pose, with rho its motion in its own frame
+/// (X_first = X_start rho):
+///  - a roll: when the touched primitive (nearest the first touch's knuckle contact) is a cylinder
+///    and rho turns it about its axis by more than tol.rotation, the object turned in the hand
+///    (rolling on the table, which carries it along: the club rolled 93 degrees and came 28 mm
+///    toward the robot), and the hand stayed: the first touch's contacts are moved onto the object
+///    at the start keeping every part where it was in the world (reanchor_contacts);
+///  - otherwise the hand carried the object: the contacts keep their place on it.
+/// Either way the first touch's pose becomes the start; later keyframes are left as recorded (the
+/// grasp closed, the object moves with the hand from there).
+/// Otherwise seq unchanged.
 [[nodiscard]] inline GraspSequence at_rest_at_first_touch(GraspSequence seq, const RestTolerance& tol = {}) {
   const std::optional<std::size_t> first = first_touch(seq);
   if (!first || seq.keyframes.empty()) return seq;
+  Keyframe& k = seq.keyframes[*first];
   const RigidTransform<double> X_start = seq.keyframes.front().X_WO;
-  if (!moved_from(seq.keyframes[*first].X_WO, X_start, tol)) return seq;
-  const RigidTransform<double> rho_inv = seq.keyframes[*first].X_WO.inverse() * X_start;
+  if (!moved_from(k.X_WO, X_start, tol)) return seq;
   const PlacedObject object = place_on_table(seq.object);
-  for (std::size_t k = *first; k < seq.keyframes.size(); ++k) {
-    Keyframe& kf = seq.keyframes[k];
-    const RigidTransform<double> X_to = kf.X_WO * rho_inv;
-    reanchor_contacts(kf, object, kf.X_WO, X_to);
-    kf.X_WO = X_to;
+  if (const std::optional<Vec3<double>> p = detail::touch_point(k)) {
+    const RigidTransform<double> X_OM = object.X_MO.inverse();
+    const int i = nearest_point(object.model, X_OM, *p).primitive;
+    if (i >= 0 && std::holds_alternative<Cylinder>(object.model.primitives[static_cast<std::size_t>(i)])) {
+      const Vec3<double> axis = (X_OM * primitive_poses(object.model)[static_cast<std::size_t>(i)]).R.col(2);
+      if (std::abs(detail::twist_angle(Mat3<double>(X_start.R.transpose() * k.X_WO.R), axis)) > tol.rotation)
+        reanchor_contacts(k, object, k.X_WO, X_start);
+    }
   }
-  seq.keyframes[*first].X_WO = X_start;  // exactly, not up to roundoff
+  k.X_WO = X_start;
   return seq;
 }
 
