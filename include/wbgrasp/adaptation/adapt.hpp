@@ -155,14 +155,12 @@ inline PreparedTemplate prepare_template(const GraspSequence& seq, const AdaptOp
     for (std::size_t i = 0; i < kf.contacts.size(); ++i) {
       const KeyframeContact& c = kf.contacts[i];
       t.contacts.push_back({k, -1, i, c.part == BodyPart::table, primitive_of(t.placed.model, t.placed.X_MO, c.p_O)});
-      if (t.first_arm_keyframe < 0 && role_of(c.part) != BodyPartRole::environment) t.first_arm_keyframe = int(k);
     }
     for (Side s : both_sides)
-      if (const auto& h = kf.hands[index_of(s)].contact) {
+      if (const auto& h = kf.hands[index_of(s)].contact)
         t.contacts.push_back({k, int(index_of(s)), 0, false, primitive_of(t.placed.model, t.placed.X_MO, h->p_O)});
-        if (t.first_arm_keyframe < 0) t.first_arm_keyframe = int(k);
-      }
   }
+  if (const std::optional<std::size_t> k = first_touch(seq)) t.first_arm_keyframe = int(*k);
   t.samples = make_volume_samples(t.placed.model, t.placed.X_MO, opt.volume);
   return t;
 }
