@@ -175,13 +175,14 @@ std::string random_rules_help() {
       "least %.0f mm inside a support polygon of positive area: so never a lone sphere, a cylinder lying on its "
       "side with nothing flat beneath, or an object balanced on an edge) is redrawn, not re-rested;\n"
       "  table: its whole footprint at rest (its world bounding box projected on the table) stays on the %.1f x "
-      "%.1f m table top at least %.0f mm inside every edge: the centre of mass is drawn in x [%.2f, %.2f], y "
-      "[%.2f, %.2f] m where the footprint fits so, shifted to the nearest fitting position where it does not; an "
-      "object that fits nowhere on the table is redrawn.\n"
-      "So every object rests where its file puts it, inside the table top.",
+      "%.1f m table top at least %.0f mm inside every edge, shifted to the nearest fitting position where the "
+      "reach rule's does not fit; an object that fits nowhere on the table is redrawn;\n"
+      "  reach: the centre of mass's x is drawn in [%.2f, %.2f] m and the footprint's near edge (toward the "
+      "robot) in [%.2f, %.2f] m from the table's front edge, whatever the object's depth.\n"
+      "So every object rests where its file puts it, inside the table top and within both hands' reach.",
       s.min_primitives, s.max_primitives, s.min_dimension * 1e3, s.max_dimension * 1e3, rad_to_deg(s.max_yaw),
       s.min_bottom_area_fraction, s.min_support_margin * 1e3, 2 * s.table.half_width, s.table.depth,
-      s.table_margin * 1e3, s.com_xy_min.x(), s.com_xy_max.x(), s.com_xy_min.y(), s.com_xy_max.y());
+      s.table_margin * 1e3, s.com_x.x(), s.com_x.y(), s.near_edge_y.x(), s.near_edge_y.y());
   return text;
 }
 

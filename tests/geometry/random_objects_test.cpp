@@ -87,7 +87,8 @@ TEST_CASE("random_objects: fixed draws for a fixed seed (guards the platform-ind
   // with every standard library (to rounding, should a compiler fuse a multiply-add). If they
   // change, the generator's stream changed: update them on purpose, and say so. (Updated for the
   // rolling and table rules, steps 7 and 8: objects 0 and 1 of seed 5 are now the third and
-  // second draws of their streams.)
+  // second draws of their streams; and for the reach rule, step 9: object 0's y, its footprint's
+  // near edge now 5 to 10 cm from the table's front edge.)
   const RandomObjectSettings s;
   auto approx = [](double v) { return doctest::Approx(v).epsilon(1e-14); };
   const RandomObjectDraw d0 = random_object(s, 5, 0);
@@ -102,7 +103,7 @@ TEST_CASE("random_objects: fixed draws for a fixed seed (guards the platform-ind
   CHECK(std::get<Box>(d0.model.primitives[0]).half_extents.y() == approx(0.01648695104966847));
   CHECK(std::get<Box>(d0.model.primitives[0]).half_extents.z() == approx(0.092333043598980535));
   CHECK(d0.model.placement.position_xy.x() == approx(0.094970997837310417));
-  CHECK(d0.model.placement.position_xy.y() == approx(0.27061272459664393));
+  CHECK(d0.model.placement.position_xy.y() == approx(0.09341460703368783));
 
   const RandomObjectDraw d1 = random_object(s, 5, 1);
   CHECK(d1.line == LineAxis::z);
@@ -271,8 +272,9 @@ TEST_CASE("random_objects: every object of several seeds rests stably with its f
       CHECK(test::support_depth(contacts, o.com_W()) >= s.min_support_margin - 1e-3);
       CHECK_FALSE(rest_on_table(o.model).tipped);  // it rests where the file puts it
       const Eigen::Vector2d p = d.model.placement.position_xy;
-      shifted +=
-          p.x() < s.com_xy_min.x() || p.x() > s.com_xy_max.x() || p.y() < s.com_xy_min.y() || p.y() > s.com_xy_max.y();
+      const double near_edge = bounding_box(o.model, o.X_WM).min().y();
+      shifted += p.x() < s.com_x.x() - 1e-12 || p.x() > s.com_x.y() + 1e-12 || near_edge < s.near_edge_y.x() - 1e-9 ||
+                 near_edge > s.near_edge_y.y() + 1e-9;
       redrawn_rolling += d.unstable;
       redrawn_large += d.too_large;
       tipped += d.rest.tipped;
@@ -287,23 +289,28 @@ TEST_CASE("random_objects: every object of several seeds rests stably with its f
 }
 
 TEST_CASE("random_objects: the rules off give the thesis's draws, which do roll and overhang") {
-  // Without our two rules some objects rest on a point or a line, and some long ones overhang the
-  // table from the centre-of-mass region: what the rules are for.
+  // Without our rolling and table rules some objects rest on a point or a line, and some long ones
+  // overhang the table from the reach rule's region: what the rules are for. (With the near edge 5 to
+  // 10 cm from the front edge only an object deeper than 70 cm overhangs the 80 cm table, so the
+  // table here is 40 cm deep.)
   RandomObjectSettings off;
   off.eliminate_rolling = false;
   off.fit_table = false;
+  off.table.depth = 0.4;
   int rolling = 0, overhang = 0;
   for (int i = 0; i < 200; ++i) {
     const RandomObjectDraw d = random_object(off, 1, i);
     CHECK(d.unstable == 0);
     CHECK(d.too_large == 0);
     const Eigen::Vector2d p = d.model.placement.position_xy;
-    CHECK(p.x() >= off.com_xy_min.x());
-    CHECK(p.x() <= off.com_xy_max.x());
-    CHECK(p.y() >= off.com_xy_min.y());
-    CHECK(p.y() <= off.com_xy_max.y());
+    CHECK(p.x() >= off.com_x.x());
+    CHECK(p.x() <= off.com_x.y());
+    // the reach rule alone: the footprint's near edge in near_edge_y, whatever the object's depth
+    const PlacedObject o = place_on_table(d.model);
+    CHECK(bounding_box(o.model, o.X_WM).min().y() >= off.near_edge_y.x() - 1e-9);
+    CHECK(bounding_box(o.model, o.X_WM).min().y() <= off.near_edge_y.y() + 1e-9);
     rolling += !rests_stably(d.rest);
-    overhang += table_clearance(place_on_table(d.model)) < 0;
+    overhang += table_clearance(place_on_table(d.model), off.table) < 0;
   }
   CHECK(rolling > 20);
   CHECK(overhang > 0);

@@ -45,13 +45,15 @@ TEST_CASE("wbgrasp: --help and --version exit 0 and every subcommand has --help"
     CHECK(r.out.find("Usage: wbgrasp object") != std::string::npos);
     CHECK(r.err.empty());
   }
-  // object random's help documents our two rules on top of the thesis's
+  // object random's help documents our rules on top of the thesis's
   r = run(t.path, {"object", "random", "--help"});
   CHECK(r.out.find("Thesis 5.6.2") != std::string::npos);
   CHECK(r.out.find("rolling: an object whose resting pose is not statically stable") != std::string::npos);
   CHECK(r.out.find("is redrawn, not re-rested") != std::string::npos);
   CHECK(r.out.find("table: its whole footprint at rest") != std::string::npos);
   CHECK(r.out.find("at least 20 mm inside every edge") != std::string::npos);
+  CHECK(r.out.find("reach: the centre of mass's x is drawn in [-0.10, 0.10] m and the footprint's near edge") !=
+        std::string::npos);
   for (const std::string cmd : {"world", "demo", "select", "adapt", "learn"}) {
     CAPTURE(cmd);
     r = run(t.path, {cmd, "--help"});
@@ -130,6 +132,10 @@ TEST_CASE("object random: 100 files that object info --json reads back") {
     CHECK(o.at("bbox_max_m")[0].get<double>() <= 0.6 - 0.02 + 1e-9);
     CHECK(o.at("bbox_min_m")[1].get<double>() >= 0.02 - 1e-9);
     CHECK(o.at("bbox_max_m")[1].get<double>() <= 0.8 - 0.02 + 1e-9);
+    // and its reach rule: the near edge 5 to 10 cm from the table's front edge (no object of seed 1
+    // is deep enough for the table rule to shift it)
+    CHECK(o.at("bbox_min_m")[1].get<double>() >= 0.05 - 1e-6);
+    CHECK(o.at("bbox_min_m")[1].get<double>() <= 0.10 + 1e-6);
   }
   // and world settle's placement check (table and robot at rest) accepts every one
   args.push_back("--robot");

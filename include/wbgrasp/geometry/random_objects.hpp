@@ -35,22 +35,29 @@
 //      projected on the table (it contains the convex hull of its projection and so the support
 //      region; it is also what the placement check of world settle tests), must fit on the table
 //      top `table` with table_margin (2 cm) to every edge. The centre of mass's x and y are drawn
-//      (one uniform number each) in the intersection of the region [com_xy_min, com_xy_max] with the
+//      (one uniform number each) in the intersection of the region of rule 9 with the
 //      positions that keep the footprint so on the table, i.e. the placement is shifted as little
 //      as the object needs; where that intersection is empty but the footprint fits elsewhere on
 //      the table, the placement is the fitting position nearest the region; an object whose
 //      footprint cannot fit on the table at all (it is longer than the table top less the margins)
 //      is thrown away and steps 1-7 are redrawn. Objects are never shrunk: the size rules stay the
-//      thesis's.
+//      thesis's;
+//   9. our reach rule, the region of step 8: the centre of mass's x in com_x (10 cm either side of
+//      the robot's mid-line), and the footprint's near edge 5 to 15 cm from the table's front edge
+//      (near_edge_y), whatever the object's depth, as one sets an object down in front of someone
+//      seated at a table. The region used to be the centre of mass's, y in [0.25, 0.40] m: a 28 cm
+//      box then reached 14 cm further from the table edge than its centre, and 67 of the 100 objects
+//      of seed 1 had a mapped hand contact the arms could not bring within 5 cm (adjustment's
+//      `unreachable`); with the near edge at 5 cm, 23 (one-off scans; tests/tool checks the rule).
 // Object i of a seed depends only on (seed, i): its engine is seeded from both. A draw thrown away
 // by any rule is counted (RandomObjectDraw::eliminated, unstable, too_large); after max_draws the
 // last draw is kept whatever it broke (only with settings that eliminate everything).
 //
 // Choices the thesis leaves open: the bounding box of rule 2 is the object's own, in its model
 // axes (yaw does not change it); which end of the line is the bottom follows the primitive order;
-// the x, y region is ours (in front of the robot, within both hands' reach), and so are the
+// the x, y region is ours (rule 9: in front of the robot, within both hands' reach), and so are the
 // tipping model (rest_on_table, a geometric approximation of the simulator's physics) and rules 7
-// and 8 (the thesis's simulated objects could roll away or overhang; ours must rest where the
+// to 9 (the thesis's simulated objects could roll away or overhang; ours must rest where the
 // file puts them, on the table top).
 #pragma once
 
@@ -77,10 +84,11 @@ struct RandomObjectSettings {
   double max_dimension = 0.3048;
   double density = default_density;       ///< kg/m^3 (3.2.1)
   double max_yaw = std::numbers::pi / 4;  ///< rad: yaw uniform in [-45 deg, +45 deg]
-  /// The region, m, the centre of mass is drawn in: in front of the robot (x to its right, y away
-  /// from the table edge), well within reach of both hands of the default robot. Ours, not the thesis's.
-  Eigen::Vector2d com_xy_min{-0.10, 0.25};
-  Eigen::Vector2d com_xy_max{0.10, 0.40};
+  /// Where an object is put, m (ours, not the thesis's; see "our reach rule" at the top): its centre
+  /// of mass's x (to the robot's right) is drawn in com_x, and the near edge of its footprint (its
+  /// world bounding box at rest, the side toward the robot) in near_edge_y, from the table's front edge.
+  Eigen::Vector2d com_x{-0.10, 0.10};
+  Eigen::Vector2d near_edge_y{0.05, 0.10};
   bool eliminate_unstable = true;          ///< apply the two elimination rules to vertical objects
   double min_bottom_area_fraction = 0.25;  ///< rule 2: bottom face area over bounding-box footprint
   /// Our rolling rule (step 7 at the top): redraw objects whose centre of mass projects less than
@@ -259,12 +267,14 @@ inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64
     }
     const double ux = detail::uniform01(rng);
     const double uy = detail::uniform01(rng);
+    // the centre-of-mass region: com_x, and the y that puts the footprint's near edge in near_edge_y
+    const Eigen::Vector2d region_min(s.com_x.x(), s.near_edge_y.x() - (box.min().y() - com.y()));
+    const Eigen::Vector2d region_max(s.com_x.y(), s.near_edge_y.y() - (box.min().y() - com.y()));
     if (fits && s.fit_table) {
-      m.placement.position_xy = {detail::place_in(ux, s.com_xy_min.x(), s.com_xy_max.x(), fit.min.x(), fit.max.x()),
-                                 detail::place_in(uy, s.com_xy_min.y(), s.com_xy_max.y(), fit.min.y(), fit.max.y())};
+      m.placement.position_xy = {detail::place_in(ux, region_min.x(), region_max.x(), fit.min.x(), fit.max.x()),
+                                 detail::place_in(uy, region_min.y(), region_max.y(), fit.min.y(), fit.max.y())};
     } else {
-      m.placement.position_xy = {s.com_xy_min.x() + (s.com_xy_max.x() - s.com_xy_min.x()) * ux,
-                                 s.com_xy_min.y() + (s.com_xy_max.y() - s.com_xy_min.y()) * uy};
+      m.placement.position_xy = region_min + (region_max - region_min).cwiseProduct(Eigen::Vector2d(ux, uy));
     }
     break;
   }
