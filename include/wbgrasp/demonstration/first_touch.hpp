@@ -62,22 +62,10 @@ inline void reanchor_contacts(Keyframe& k, const PlacedObject& object, const Rig
     if (h.contact) move(*h.contact);
 }
 
-/// The index of the first keyframe in which a robot part (a hand's knuckle contact included)
-/// touches the object, or nullopt.
-[[nodiscard]] inline std::optional<std::size_t> first_touch(const GraspSequence& seq) {
-  for (std::size_t k = 0; k < seq.keyframes.size(); ++k) {
-    const Keyframe& kf = seq.keyframes[k];
-    for (const KeyframeContact& c : kf.contacts)
-      if (role_of(c.part) != BodyPartRole::environment) return k;
-    for (const HandState& h : kf.hands)
-      if (h.contact) return k;
-  }
-  return std::nullopt;
-}
-
 namespace detail {
 
-/// The first touch's hand knuckle contact point (else its first robot-part contact's), object frame.
+/// Where a robot part touches the object in k: a hand's knuckle contact point, else its first
+/// robot-part contact's (object frame); nullopt when no robot part touches it.
 [[nodiscard]] inline std::optional<Vec3<double>> touch_point(const Keyframe& k) {
   for (const HandState& h : k.hands)
     if (h.contact) return h.contact->p_O;
@@ -85,6 +73,18 @@ namespace detail {
     if (role_of(c.part) != BodyPartRole::environment) return c.p_O;
   return std::nullopt;
 }
+
+}  // namespace detail
+
+/// The index of the first keyframe in which a robot part (a hand's knuckle contact included)
+/// touches the object, or nullopt.
+[[nodiscard]] inline std::optional<std::size_t> first_touch(const GraspSequence& seq) {
+  for (std::size_t k = 0; k < seq.keyframes.size(); ++k)
+    if (detail::touch_point(seq.keyframes[k])) return k;
+  return std::nullopt;
+}
+
+namespace detail {
 
 /// The angle of R's twist about the unit axis a (the swing-twist decomposition of its quaternion).
 [[nodiscard]] inline double twist_angle(const Mat3<double>& R, const Vec3<double>& a) {
