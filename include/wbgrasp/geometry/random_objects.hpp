@@ -48,7 +48,8 @@
 //      seated at a table. The region used to be the centre of mass's, y in [0.25, 0.40] m: a 28 cm
 //      box then reached 14 cm further from the table edge than its centre, and 67 of the 100 objects
 //      of seed 1 had a mapped hand contact the arms could not bring within 5 cm (adjustment's
-//      `unreachable`); with the near edge at 5 cm, 23 (one-off scans; tests/tool checks the rule).
+//      `unreachable`); with this rule, 30 (one-off scans, `adjust` to the end of its minimisation).
+//      tests/tool/tool_test.cpp checks the rule on seed 1.
 // Object i of a seed depends only on (seed, i): its engine is seeded from both. A draw thrown away
 // by any rule is counted (RandomObjectDraw::eliminated, unstable, too_large); after max_draws the
 // last draw is kept whatever it broke (only with settings that eliminate everything).
