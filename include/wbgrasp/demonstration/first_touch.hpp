@@ -74,6 +74,13 @@ namespace detail {
   return std::nullopt;
 }
 
+
+/// The angle of R's twist about the unit axis a (the swing-twist decomposition of its quaternion).
+[[nodiscard]] inline double twist_angle(const Mat3<double>& R, const Vec3<double>& a) {
+  const Eigen::Quaterniond q(R);
+  return 2 * std::atan2(q.vec().dot(a), q.w());
+}
+
 }  // namespace detail
 
 /// The index of the first keyframe in which a robot part (a hand's knuckle contact included)
@@ -83,16 +90,6 @@ namespace detail {
     if (detail::touch_point(seq.keyframes[k])) return k;
   return std::nullopt;
 }
-
-namespace detail {
-
-/// The angle of R's twist about the unit axis a (the swing-twist decomposition of its quaternion).
-[[nodiscard]] inline double twist_angle(const Mat3<double>& R, const Vec3<double>& a) {
-  const Eigen::Quaterniond q(R);
-  return 2 * std::atan2(q.vec().dot(a), q.w());
-}
-
-}  // namespace detail
 
 /// seq with the object at rest at its first touch (file comment). When the object at the first
 /// touch lies past `tol` from the start keyframe's pose, with rho its motion in its own frame

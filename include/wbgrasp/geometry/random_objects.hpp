@@ -43,7 +43,7 @@
 //      is thrown away and steps 1-7 are redrawn. Objects are never shrunk: the size rules stay the
 //      thesis's;
 //   9. our reach rule, the region of step 8: the centre of mass's x in com_x (10 cm either side of
-//      the robot's mid-line), and the footprint's near edge 5 to 15 cm from the table's front edge
+//      the robot's mid-line), and the footprint's near edge 5 to 10 cm from the table's front edge
 //      (near_edge_y), whatever the object's depth, as one sets an object down in front of someone
 //      seated at a table. The region used to be the centre of mass's, y in [0.25, 0.40] m: a 28 cm
 //      box then reached 14 cm further from the table edge than its centre, and 67 of the 100 objects
@@ -204,6 +204,18 @@ inline double place_in(double u, double r_lo, double r_hi, double f_lo, double f
   return f_hi < r_lo ? f_hi : f_lo;
 }
 
+/// Steps 8 and 9: the centre of mass's x and y for the uniform numbers u. The region is com_x and
+/// the y that puts the footprint's near edge (near_y below the centre of mass) in near_edge_y;
+/// with `fit` (the positions that keep the footprint on the table) the region is intersected with it.
+inline Eigen::Vector2d placement_xy(const RandomObjectSettings& s, double near_y, const FootprintRange* fit,
+                                    const Eigen::Vector2d& u) {
+  const Eigen::Vector2d lo(s.com_x.x(), s.near_edge_y.x() - near_y);
+  const Eigen::Vector2d hi(s.com_x.y(), s.near_edge_y.y() - near_y);
+  if (!fit) return lo + (hi - lo).cwiseProduct(u);
+  return {place_in(u.x(), lo.x(), hi.x(), fit->min.x(), fit->max.x()),
+          place_in(u.y(), lo.y(), hi.y(), fit->min.y(), fit->max.y())};
+}
+
 }  // namespace detail
 
 /// Object `index` (0-based) of the random set of `seed`: drawn, checked, settled and placed as in
@@ -268,15 +280,8 @@ inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64
     }
     const double ux = detail::uniform01(rng);
     const double uy = detail::uniform01(rng);
-    // the centre-of-mass region: com_x, and the y that puts the footprint's near edge in near_edge_y
-    const Eigen::Vector2d region_min(s.com_x.x(), s.near_edge_y.x() - (box.min().y() - com.y()));
-    const Eigen::Vector2d region_max(s.com_x.y(), s.near_edge_y.y() - (box.min().y() - com.y()));
-    if (fits && s.fit_table) {
-      m.placement.position_xy = {detail::place_in(ux, region_min.x(), region_max.x(), fit.min.x(), fit.max.x()),
-                                 detail::place_in(uy, region_min.y(), region_max.y(), fit.min.y(), fit.max.y())};
-    } else {
-      m.placement.position_xy = region_min + (region_max - region_min).cwiseProduct(Eigen::Vector2d(ux, uy));
-    }
+    m.placement.position_xy = detail::placement_xy(s, box.min().y() - com.y(), fits && s.fit_table ? &fit : nullptr,
+                                                   Eigen::Vector2d(ux, uy));
     break;
   }
   d.rest.placement.position_xy = m.placement.position_xy;
