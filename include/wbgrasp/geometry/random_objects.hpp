@@ -204,6 +204,31 @@ inline double place_in(double u, double r_lo, double r_hi, double f_lo, double f
   return f_hi < r_lo ? f_hi : f_lo;
 }
 
+/// Steps 1 and 2: the primitives, bottom first.
+inline std::vector<Primitive> draw_primitives(std::mt19937_64& rng, const RandomObjectSettings& s) {
+  std::vector<Primitive> out;
+  const int count = uniform_int(rng, s.min_primitives, s.max_primitives);
+  auto dim = [&] { return uniform(rng, s.min_dimension, s.max_dimension); };
+  for (int i = 0; i < count; ++i) {
+    switch (uniform_int(rng, 0, 2)) {
+      case 0:
+        out.emplace_back(Sphere{0.5 * dim()});
+        break;
+      case 1: {
+        const double diameter = dim();
+        out.emplace_back(Cylinder{0.5 * diameter, 0.5 * dim()});
+        break;
+      }
+      default: {
+        const double ex = dim(), ey = dim(), ez = dim();
+        out.emplace_back(Box{0.5 * Vec3<double>(ex, ey, ez)});
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 /// Steps 8 and 9: the centre of mass's x and y for the uniform numbers u. The region is com_x and
 /// the y that puts the footprint's near edge (near_y below the centre of mass) in near_edge_y;
 /// with `fit` (the positions that keep the footprint on the table) the region is intersected with it.
@@ -229,26 +254,7 @@ inline RandomObjectDraw random_object(const RandomObjectSettings& s, std::uint64
   m.density = s.density;
   for (int draw = 0;; ++draw) {
     const bool last = draw + 1 >= s.max_draws;  // settings that eliminate everything: keep the last draw
-    m.primitives.clear();
-    const int count = detail::uniform_int(rng, s.min_primitives, s.max_primitives);
-    auto dim = [&] { return detail::uniform(rng, s.min_dimension, s.max_dimension); };
-    for (int i = 0; i < count; ++i) {
-      switch (detail::uniform_int(rng, 0, 2)) {
-        case 0:
-          m.primitives.emplace_back(Sphere{0.5 * dim()});
-          break;
-        case 1: {
-          const double diameter = dim();
-          m.primitives.emplace_back(Cylinder{0.5 * diameter, 0.5 * dim()});
-          break;
-        }
-        default: {
-          const double ex = dim(), ey = dim(), ez = dim();
-          m.primitives.emplace_back(Box{0.5 * Vec3<double>(ex, ey, ez)});
-          break;
-        }
-      }
-    }
+    m.primitives = detail::draw_primitives(rng, s);
     d.line = static_cast<LineAxis>(detail::uniform_int(rng, 0, 2));
     d.roll = d.line == LineAxis::z ? 0.0 : detail::uniform_int(rng, 0, 1) * (std::numbers::pi / 2);
     d.yaw = detail::uniform(rng, -s.max_yaw, s.max_yaw);
