@@ -89,6 +89,8 @@ Json keyframe_json(const KeyframeAdjustment& a) {
   for (const KeyframeContact& c : a.keyframe.contacts) add(c);
   for (const HandState& h : a.keyframe.hands)
     if (h.contact) add(*h.contact);
+  Json slid = Json::array();
+  for (const auto& [part, off] : a.slid) slid.push_back({{"part", name_of(part)}, {"distance_from_target", off}});
   return Json{{"kind", name_of(a.keyframe.kind)},
               {"feasible", a.feasible()},
               {"reason", name_of(a.failure)},
@@ -97,6 +99,7 @@ Json keyframe_json(const KeyframeAdjustment& a) {
               {"made_parts", parts_json(a.made)},
               {"lifted_by_grip", a.lifted_by_grip},
               {"wrap", {{"push", a.wrap_push}, {"undone", a.wrap_undone}}},
+              {"slid", slid},
               {"controlling", parts_json(a.keyframe.controlling)},
               {"avoid_table", a.keyframe.avoid_table.value_or(false)},
               {"contact_iterations", a.contact_iterations},

@@ -39,7 +39,10 @@
 // Failures (AdjustFailure), each an operational definition:
 //   unreachable              after minimisation a desired contact's robot part point is farther than
 //                            unreachable_distance from where the contact wants it (7.6.3: the contacts
-//                            need angles beyond the joint limits);
+//                            need angles beyond the joint limits) and has not slid along its face:
+//                            it lies more than slide_gap from its desired distance to the object's
+//                            surface, or the surface there turns more than slide_max_angle from the
+//                            contact's normal (a slid contact goes on to the simulation);
 //   unresolved_penetration   after minimisation a collision counted by the cost is deeper than
 //                            unresolved_depth beyond its allowance;
 //   controller_did_not_settle the first drive did not settle within settle_timeout, and the hold
@@ -83,6 +86,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "wbgrasp/concepts/robot.hpp"
@@ -267,6 +271,14 @@ struct AdjustOptions {
   /// off, were refused before the simulation, whose contact loop deepens and re-minimises, could try
   /// them)
   double unreachable_distance = 0.05;
+  /// A robot part's contact farther than unreachable_distance from its target still goes on to the
+  /// simulation when it has slid along its face: its point lies within slide_gap of its desired
+  /// distance from the object's surface, where the surface's normal is within slide_max_angle of
+  /// the contact's (ours: the two-hand carton's palms map to 90 % of a deep box's half-depth, past
+  /// where the arms reach, and the minimisation brings them to the same faces nearer the robot;
+  /// 7.2 then re-records the settled grip)
+  double slide_gap = 0.03;                                 ///< m
+  double slide_max_angle = 30 * std::numbers::pi / 180;  ///< rad
   double unresolved_depth = 0.005;  ///< m beyond a collision's allowance
   /// The sequence's first touch is taken with its object at rest (at_rest_at_first_touch,
   /// demonstration/first_touch.hpp) when its recorded pose is farther than this from the start
@@ -329,6 +341,9 @@ struct KeyframeAdjustment {
   double hold_displacement = 0, hold_rotation = 0;  ///< m, rad, of the last hold
   double hold_height = 0;                           ///< m, the object's lowest point after the last hold
   double max_saturation = 0;                        ///< largest arm servo saturation in the last hold
+  /// The robot parts' contacts that slid along their faces (AdjustOptions::slide_gap), and how far
+  /// (m) each lay from its target after the minimisation
+  std::vector<std::pair<BodyPart, double>> slid;
   double simulated_seconds = 0, wall_seconds = 0;
   [[nodiscard]] bool feasible() const { return failure == AdjustFailure::none; }
 };
@@ -436,6 +451,21 @@ inline void rest_on_table_contacts(Keyframe& k, const PlacedObject& object, cons
 
 }  // namespace detail
 
+/// Where a robot part's contact point p_P (world) lies against the object posed at X_WO, for
+/// AdjustOptions::slide_gap: `gap` how far (m) its distance from the object's surface is from the
+/// contact's desired distance, `angle` (rad) between the surface's outward normal at its nearest
+/// point and the contact's normal.
+struct FaceSlide {
+  double gap = 0;
+  double angle = 0;
+};
+[[nodiscard]] inline FaceSlide face_slide(const PlacedObject& object, const RigidTransform<double>& X_WO,
+                                          const KeyframeContact& c, const Vec3<double>& p_P) {
+  const NearestPoint<double> np = nearest_point(object.model, X_WO * object.X_MO.inverse(), p_P);
+  return {std::abs(np.signed_distance - c.desired()),
+          std::acos(std::clamp(np.normal.dot(X_WO.R * c.n_O), -1.0, 1.0))};
+}
+
 /// Adjusts one keyframe (file comment) in `world`, which it resets.
 /// @param fix_object keep the object at X_fixed (the first keyframe with contact: its resting pose),
 ///                   not a variable; each re-minimisation after the wrap and in 7.2.2 keeps it
@@ -484,9 +514,15 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
       if (role_of(c.part) == BodyPartRole::environment) continue;
       const Vec3<double> p_P = body_part_pose(robot, data, c.part) * c.p_P;
       const Vec3<double> want = k.X_WO * Vec3<double>(c.p_O + c.desired() * c.n_O);
-      if ((p_P - want).norm() > opt.unreachable_distance)
-        return finish(AdjustFailure::unreachable, std::string(name_of(c.part)) + "'s contact is " +
-                                                      std::to_string((p_P - want).norm()) + " m from its target");
+      const double off = (p_P - want).norm();
+      if (off <= opt.unreachable_distance) continue;
+      const FaceSlide f = face_slide(object, k.X_WO, c, p_P);
+      if (f.gap > opt.slide_gap || f.angle > opt.slide_max_angle)
+        return finish(AdjustFailure::unreachable,
+                      std::string(name_of(c.part)) + "'s contact is " + std::to_string(off) + " m from its target, " +
+                          std::to_string(f.gap) + " m off its desired distance from the surface, whose normal there is " +
+                          std::to_string(f.angle * 180 / std::numbers::pi) + " degrees from the contact's");
+      out.slid.push_back({c.part, off});
     }
   }
   if (out.minimization.terms.deepest > opt.minimization.cost.penetration_limit + opt.unresolved_depth) {
