@@ -203,12 +203,13 @@ KeyframeMinimization minimize_keyframe(const R& robot, const PlacedObject& objec
 }
 
 /// The static torques (N m) gravity puts on every arm joint of q: the links outboard of it (their
-/// masses at their centres of mass) and `loads` (world points with a mass each, carried by the
-/// links given). For the too_heavy check.
+/// masses at their centres of mass) and `loads` (world points with a mass each and a force besides,
+/// carried by the links given). For the too_heavy check.
 struct GravityLoad {
-  int link = -1;                            ///< the link that carries it
-  Vec3<double> p_W = Vec3<double>::Zero();  ///< where, world
-  double mass = 0;                          ///< kg
+  int link = -1;                              ///< the link that carries it
+  Vec3<double> p_W = Vec3<double>::Zero();    ///< where, world
+  double mass = 0;                            ///< kg
+  Vec3<double> force = Vec3<double>::Zero();  ///< N, world, besides the mass's weight (a grip's squeeze)
 };
 [[nodiscard]] inline Eigen::VectorXd gravity_torques(const RobotModel& robot, const Eigen::VectorXd& q,
                                                      std::span<const GravityLoad> loads, double g = 9.81) {
@@ -225,7 +226,7 @@ struct GravityLoad {
       tau[k] += axis.dot((c - o).cross(robot.link(l).inertial.mass * down));
     }
     for (const GravityLoad& L : loads)
-      if (L.link >= 0 && robot.supports(j, L.link)) tau[k] += axis.dot((L.p_W - o).cross(L.mass * down));
+      if (L.link >= 0 && robot.supports(j, L.link)) tau[k] += axis.dot((L.p_W - o).cross(L.mass * down + L.force));
   }
   return tau;
 }
@@ -266,6 +267,9 @@ struct AdjustOptions {
   /// servo's tracking and the squeeze that friction needs (the two-hand carton at 6 kg needs 88 %
   /// of the shoulder flexion's effort against gravity alone, and saturates; at 1 kg, 42 %)
   double too_heavy_static_share = 0.85;
+  /// The world's static friction coefficient, for the static check's squeeze (grip_static_torques;
+  /// the Simbody world's, 3.2.1)
+  double friction = 0.75;
   /// m: a robot part's contact farther than this from its target after minimisation is unreachable
   /// (ours: at 3 cm the drum's left hand, 4.1 cm off, and the cutting board's right hand, 3.2 cm
   /// off, were refused before the simulation, whose contact loop deepens and re-minimises, could try
@@ -451,6 +455,41 @@ inline void rest_on_table_contacts(Keyframe& k, const PlacedObject& object, cons
 
 }  // namespace detail
 
+/// The static torques (N m) on every arm joint of keyframe k that hold its object with the
+/// controlling parts alone (gravity_torques). One part carries the object's weight at its centre of
+/// mass (at k's object pose), as if rigidly attached; several share it equally, each its share at
+/// its contacts' mean point (ours: two palms squeezing a box carry it by friction at the palms, and
+/// the box's roll about either forearm is balanced by the other palm, not by that wrist). Ours
+/// too, each part's squeeze: a part whose contacts' mean outward normal n (world; the normals
+/// averaged, ignored below half a unit: a wrap from all sides squeezes nothing of its own) is not
+/// under the load must press so hard that friction carries its share W: S = W (sqrt(1 - a^2) /
+/// friction + a) with a = n . z (on a vertical face S = W / friction; under the object, a <=
+/// -friction / sqrt(1 + friction^2), none), and the object pushes the part back with S n there.
+[[nodiscard]] inline Eigen::VectorXd grip_static_torques(const RobotModel& robot, const PlacedObject& object,
+                                                         const Keyframe& k, std::span<const BodyPart> controlling,
+                                                         double friction, double g = 9.81) {
+  std::vector<GravityLoad> loads;
+  const double share = object.mass_M.mass / static_cast<double>(std::max<std::size_t>(1, controlling.size()));
+  const Vec3<double> com = k.X_WO * (object.X_WO().inverse() * object.com_W());
+  const std::vector<KeyframeContact> contacts = keyframe_targets(k).contacts;
+  for (BodyPart p : controlling) {
+    const std::optional<int> l = robot.part_link(p);
+    if (!l) continue;
+    Vec3<double> n = Vec3<double>::Zero(), at = Vec3<double>::Zero();
+    int count = 0;
+    for (const KeyframeContact& c : contacts)
+      if (c.part == p) n += k.X_WO.R * c.n_O, at += k.X_WO * c.p_O, ++count;
+    if (count > 0) at /= count;
+    loads.push_back({*l, controlling.size() > 1 && count > 0 ? at : com, share, Vec3<double>::Zero()});
+    if (count == 0 || n.norm() < 0.5 * count) continue;
+    n.normalize();
+    const double a = n.z(), W = share * g;
+    const double S = std::max(0.0, W * (std::sqrt(std::max(0.0, 1 - a * a)) / friction + a));
+    loads.push_back({*l, at, 0, S * n});
+  }
+  return gravity_torques(robot, k.q, loads, g);
+}
+
 /// Where a robot part's contact point p_P (world) lies against the object posed at X_WO, for
 /// AdjustOptions::slide_gap: `gap` how far (m) its distance from the object's surface is from the
 /// contact's desired distance, `angle` (rad) between the surface's outward normal at its nearest
@@ -634,7 +673,12 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     unsettled = "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s (watched value " +
                 std::to_string(first.unsettled_index) + " at " + std::to_string(first.unsettled_ratio) +
                 " x its tolerance)";
-  const auto noting = [&](std::string why) { return unsettled.empty() ? why : unsettled + "; " + why; };
+  std::string strain;  // the servos saturated in the hold but the static check disagrees
+  const auto noting = [&](std::string why) {
+    for (const std::string* n : {&strain, &unsettled})
+      if (!n->empty()) why = *n + "; " + why;
+    return why;
+  };
   for (;; ++out.contact_iterations) {
     const detail::DemoSample s = controller.sample(world);
     const std::vector<BodyPart> touching = detail::parts_of(s.touching);
@@ -743,19 +787,18 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   }
   out.simulated_seconds = elapsed();
   if (saturated) {
-    std::vector<GravityLoad> loads;
-    const double share = object.mass_M.mass / static_cast<double>(std::max<std::size_t>(1, controlling.size()));
-    const Vec3<double> com = k.X_WO * (object.X_WO().inverse() * object.com_W());  // at the keyframe's pose
-    for (BodyPart p : controlling)
-      if (auto l = robot.part_link(p)) loads.push_back({*l, com, share});
-    const Eigen::VectorXd tau = gravity_torques(robot, k.q, loads);
+    const Eigen::VectorXd tau = grip_static_torques(robot, object, k, controlling, opt.friction);
+    Eigen::Index worst = -1;
     for (Side sd : both_sides)
       for (Eigen::Index i : robot.arm_q_indices(sd))
-        if (std::abs(tau[i]) > opt.too_heavy_static_share * robot.efforts()[i])
-          return finish(
-              AdjustFailure::too_heavy,
-              noting("joint " + robot.link(robot.joint_of_q(i)).name + " needs " + std::to_string(std::abs(tau[i])) +
-                     " N m against gravity alone, its effort is " + std::to_string(robot.efforts()[i]) + " N m"));
+        if (worst < 0 || std::abs(tau[i]) / robot.efforts()[i] > std::abs(tau[worst]) / robot.efforts()[worst])
+          worst = i;
+    const std::string load = "joint " + robot.link(robot.joint_of_q(worst)).name + " needs " +
+                             std::to_string(std::abs(tau[worst])) + " N m to hold the object, its effort is " +
+                             std::to_string(robot.efforts()[worst]) + " N m";
+    if (std::abs(tau[worst]) > opt.too_heavy_static_share * robot.efforts()[worst])
+      return finish(AdjustFailure::too_heavy, noting(load));
+    strain = "the servos saturated, but " + load;
   }
   if (low)
     return finish(AdjustFailure::on_table, noting("the object's lowest point is " + std::to_string(out.hold_height) +
