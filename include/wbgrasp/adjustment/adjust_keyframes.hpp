@@ -352,6 +352,56 @@ struct KeyframeAdjustment {
   [[nodiscard]] bool feasible() const { return failure == AdjustFailure::none; }
 };
 
+/// The static torques (N m) on every arm joint of keyframe k that hold its object with the
+/// controlling parts alone (gravity_torques). One part carries the object's weight at its centre of
+/// mass (at k's object pose), as if rigidly attached; several share it equally, each its share at
+/// its contacts' mean point (ours: two palms squeezing a box carry it by friction at the palms, and
+/// the box's roll about either forearm is balanced by the other palm, not by that wrist). Ours
+/// too, each part's squeeze: a part whose contacts' mean outward normal n (world; the normals
+/// averaged, ignored below half a unit: a wrap from all sides squeezes nothing of its own) is not
+/// under the load must press so hard that friction carries its share W: S = W (sqrt(1 - a^2) /
+/// friction + a) with a = n . z (on a vertical face S = W / friction; under the object, a <=
+/// -friction / sqrt(1 + friction^2), none), and the object pushes the part back with S n there.
+[[nodiscard]] inline Eigen::VectorXd grip_static_torques(const RobotModel& robot, const PlacedObject& object,
+                                                         const Keyframe& k, std::span<const BodyPart> controlling,
+                                                         double friction, double g = 9.81) {
+  std::vector<GravityLoad> loads;
+  const double share = object.mass_M.mass / static_cast<double>(std::max<std::size_t>(1, controlling.size()));
+  const Vec3<double> com = k.X_WO * (object.X_WO().inverse() * object.com_W());
+  const std::vector<KeyframeContact> contacts = keyframe_targets(k).contacts;
+  for (BodyPart p : controlling) {
+    const std::optional<int> l = robot.part_link(p);
+    if (!l) continue;
+    Vec3<double> n = Vec3<double>::Zero(), at = Vec3<double>::Zero();
+    int count = 0;
+    for (const KeyframeContact& c : contacts)
+      if (c.part == p) n += k.X_WO.R * c.n_O, at += k.X_WO * c.p_O, ++count;
+    if (count > 0) at /= count;
+    loads.push_back({*l, controlling.size() > 1 && count > 0 ? at : com, share, Vec3<double>::Zero()});
+    if (count == 0 || n.norm() < 0.5 * count) continue;
+    n.normalize();
+    const double a = n.z(), W = share * g;
+    const double S = std::max(0.0, W * (std::sqrt(std::max(0.0, 1 - a * a)) / friction + a));
+    loads.push_back({*l, at, 0, S * n});
+  }
+  return gravity_torques(robot, k.q, loads, g);
+}
+
+/// Where a robot part's contact point p_P (world) lies against the object posed at X_WO, for
+/// AdjustOptions::slide_gap: `gap` how far (m) its distance from the object's surface is from the
+/// contact's desired distance, `angle` (rad) between the surface's outward normal at its nearest
+/// point and the contact's normal.
+struct FaceSlide {
+  double gap = 0;
+  double angle = 0;
+};
+[[nodiscard]] inline FaceSlide face_slide(const PlacedObject& object, const RigidTransform<double>& X_WO,
+                                          const KeyframeContact& c, const Vec3<double>& p_P) {
+  const NearestPoint<double> np = nearest_point(object.model, X_WO * object.X_MO.inverse(), p_P);
+  return {std::abs(np.signed_distance - c.desired()),
+          std::acos(std::clamp(np.normal.dot(X_WO.R * c.n_O), -1.0, 1.0))};
+}
+
 namespace detail {
 
 inline std::vector<BodyPart> target_parts(const KeyframeTargets& t) {
@@ -453,57 +503,89 @@ inline void rest_on_table_contacts(Keyframe& k, const PlacedObject& object, cons
   }
 }
 
-}  // namespace detail
-
-/// The static torques (N m) on every arm joint of keyframe k that hold its object with the
-/// controlling parts alone (gravity_torques). One part carries the object's weight at its centre of
-/// mass (at k's object pose), as if rigidly attached; several share it equally, each its share at
-/// its contacts' mean point (ours: two palms squeezing a box carry it by friction at the palms, and
-/// the box's roll about either forearm is balanced by the other palm, not by that wrist). Ours
-/// too, each part's squeeze: a part whose contacts' mean outward normal n (world; the normals
-/// averaged, ignored below half a unit: a wrap from all sides squeezes nothing of its own) is not
-/// under the load must press so hard that friction carries its share W: S = W (sqrt(1 - a^2) /
-/// friction + a) with a = n . z (on a vertical face S = W / friction; under the object, a <=
-/// -friction / sqrt(1 + friction^2), none), and the object pushes the part back with S n there.
-[[nodiscard]] inline Eigen::VectorXd grip_static_torques(const RobotModel& robot, const PlacedObject& object,
-                                                         const Keyframe& k, std::span<const BodyPart> controlling,
-                                                         double friction, double g = 9.81) {
-  std::vector<GravityLoad> loads;
-  const double share = object.mass_M.mass / static_cast<double>(std::max<std::size_t>(1, controlling.size()));
-  const Vec3<double> com = k.X_WO * (object.X_WO().inverse() * object.com_W());
-  const std::vector<KeyframeContact> contacts = keyframe_targets(k).contacts;
-  for (BodyPart p : controlling) {
-    const std::optional<int> l = robot.part_link(p);
-    if (!l) continue;
-    Vec3<double> n = Vec3<double>::Zero(), at = Vec3<double>::Zero();
-    int count = 0;
-    for (const KeyframeContact& c : contacts)
-      if (c.part == p) n += k.X_WO.R * c.n_O, at += k.X_WO * c.p_O, ++count;
-    if (count > 0) at /= count;
-    loads.push_back({*l, controlling.size() > 1 && count > 0 ? at : com, share, Vec3<double>::Zero()});
-    if (count == 0 || n.norm() < 0.5 * count) continue;
-    n.normalize();
-    const double a = n.z(), W = share * g;
-    const double S = std::max(0.0, W * (std::sqrt(std::max(0.0, 1 - a * a)) / friction + a));
-    loads.push_back({*l, at, 0, S * n});
-  }
-  return gravity_torques(robot, k.q, loads, g);
-}
-
-/// Where a robot part's contact point p_P (world) lies against the object posed at X_WO, for
-/// AdjustOptions::slide_gap: `gap` how far (m) its distance from the object's surface is from the
-/// contact's desired distance, `angle` (rad) between the surface's outward normal at its nearest
-/// point and the contact's normal.
-struct FaceSlide {
-  double gap = 0;
-  double angle = 0;
+/// A keyframe's failure and its sentence.
+struct Verdict {
+  AdjustFailure failure = AdjustFailure::none;
+  std::string detail;
 };
-[[nodiscard]] inline FaceSlide face_slide(const PlacedObject& object, const RigidTransform<double>& X_WO,
-                                          const KeyframeContact& c, const Vec3<double>& p_P) {
-  const NearestPoint<double> np = nearest_point(object.model, X_WO * object.X_MO.inverse(), p_P);
-  return {std::abs(np.signed_distance - c.desired()),
-          std::acos(std::clamp(np.normal.dot(X_WO.R * c.n_O), -1.0, 1.0))};
+
+/// 7.1's verdict on the minimised keyframe k (its q and X_WO the minimum, `terms` its cost's):
+/// unreachable when a robot part's contact lies farther than unreachable_distance from its target
+/// and has not slid along its face (face_slide; a slid one is appended to `slid`), or
+/// unresolved_penetration when the deepest collision the cost counts exceeds its allowance by more
+/// than unresolved_depth; nullopt when the keyframe goes on to the simulation.
+[[nodiscard]] inline std::optional<Verdict> minimized_verdict(const RobotModel& robot, const PlacedObject& object,
+                                                              const Keyframe& k, const KeyframeTargets& targets,
+                                                              const KeyframeCostTerms& terms, const AdjustOptions& opt,
+                                                              std::vector<std::pair<BodyPart, double>>& slid) {
+  RobotData data(robot);
+  forward_kinematics(robot, data, k.q);
+  for (const KeyframeContact& c : targets.contacts) {
+    // the robot's parts only: the table has nothing to reach (a mapped object's table contact
+    // keeps the template's point on the table, 10-14 cm from where the new object rests)
+    if (role_of(c.part) == BodyPartRole::environment) continue;
+    const Vec3<double> p_P = body_part_pose(robot, data, c.part) * c.p_P;
+    const Vec3<double> want = k.X_WO * Vec3<double>(c.p_O + c.desired() * c.n_O);
+    const double off = (p_P - want).norm();
+    if (off <= opt.unreachable_distance) continue;
+    const FaceSlide f = face_slide(object, k.X_WO, c, p_P);
+    if (f.gap > opt.slide_gap || f.angle > opt.slide_max_angle)
+      return Verdict{AdjustFailure::unreachable,
+                     std::string(name_of(c.part)) + "'s contact is " + std::to_string(off) + " m from its target, " +
+                         std::to_string(f.gap) + " m off its desired distance from the surface, whose normal there is " +
+                         std::to_string(f.angle * 180 / std::numbers::pi) + " degrees from the contact's"};
+    slid.push_back({c.part, off});
+  }
+  if (terms.deepest > opt.minimization.cost.penetration_limit + opt.unresolved_depth) {
+    const bool allowed = terms.deepest_part != BodyPart::table && !terms.deepest_against &&
+                         std::ranges::any_of(targets.contacts, [&](const KeyframeContact& c) {
+                           return c.part == terms.deepest_part && -c.desired() + opt.unresolved_depth >= terms.deepest;
+                         });
+    if (!allowed)
+      return Verdict{AdjustFailure::unresolved_penetration,
+                     std::string(name_of(terms.deepest_part)) + " " + std::to_string(terms.deepest) + " m into " +
+                         std::string(terms.deepest_against ? name_of(*terms.deepest_against) : "the object")};
+  }
+  return std::nullopt;
 }
+
+/// 7.3's verdict when its holds ran out (`a` the keyframe's adjustment so far, its hold's numbers
+/// the last hold's): too_heavy when an arm servo saturated and the static check agrees
+/// (grip_static_torques above too_heavy_static_share of a joint's effort); else on_table when a
+/// table-avoiding keyframe's object stayed low; else controller_did_not_settle when the first drive
+/// did not settle and no part let go; else slipped. A saturated hold the check does not call
+/// too_heavy names the joint nearest its effort in the sentence.
+[[nodiscard]] inline Verdict failed_hold_verdict(const RobotModel& robot, const PlacedObject& object, const Keyframe& k,
+                                                 std::span<const BodyPart> controlling, const KeyframeAdjustment& a,
+                                                 bool saturated, bool low, std::span<const BodyPart> lost,
+                                                 bool unsettled, const AdjustOptions& opt) {
+  std::string strain;
+  if (saturated) {
+    const Eigen::VectorXd tau = grip_static_torques(robot, object, k, controlling, opt.friction);
+    Eigen::Index worst = -1;
+    for (Side sd : both_sides)
+      for (Eigen::Index i : robot.arm_q_indices(sd))
+        if (worst < 0 || std::abs(tau[i]) / robot.efforts()[i] > std::abs(tau[worst]) / robot.efforts()[worst])
+          worst = i;
+    const std::string load = "joint " + robot.link(robot.joint_of_q(worst)).name + " needs " +
+                             std::to_string(std::abs(tau[worst])) + " N m to hold the object, its effort is " +
+                             std::to_string(robot.efforts()[worst]) + " N m";
+    if (std::abs(tau[worst]) > opt.too_heavy_static_share * robot.efforts()[worst])
+      return {AdjustFailure::too_heavy, load};
+    strain = "the servos saturated, but " + load + "; ";
+  }
+  if (low)
+    return {AdjustFailure::on_table,
+            strain + "the object's lowest point is " + std::to_string(a.hold_height) + " m above the table after the hold"};
+  std::string names;
+  for (BodyPart p : lost) names += (names.empty() ? "" : ", ") + std::string(name_of(p));
+  return {unsettled && lost.empty() ? AdjustFailure::controller_did_not_settle : AdjustFailure::slipped,
+          strain + "after " + std::to_string(opt.hold_iterations) + " holds: moved " +
+              std::to_string(a.hold_displacement) + " m, turned " + std::to_string(a.hold_rotation) + " rad" +
+              (names.empty() ? std::string() : ", let go: " + names)};
+}
+
+}  // namespace detail
 
 /// Adjusts one keyframe (file comment) in `world`, which it resets.
 /// @param fix_object keep the object at X_fixed (the first keyframe with contact: its resting pose),
@@ -544,37 +626,9 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
                                        opt.minimization);
   k.q = out.minimization.q;
   k.X_WO = out.minimization.X_WO;
-  {
-    RobotData data(robot);
-    forward_kinematics(robot, data, k.q);
-    for (const KeyframeContact& c : targets.contacts) {
-      // the robot's parts only: the table has nothing to reach (a mapped object's table contact
-      // keeps the template's point on the table, 10-14 cm from where the new object rests)
-      if (role_of(c.part) == BodyPartRole::environment) continue;
-      const Vec3<double> p_P = body_part_pose(robot, data, c.part) * c.p_P;
-      const Vec3<double> want = k.X_WO * Vec3<double>(c.p_O + c.desired() * c.n_O);
-      const double off = (p_P - want).norm();
-      if (off <= opt.unreachable_distance) continue;
-      const FaceSlide f = face_slide(object, k.X_WO, c, p_P);
-      if (f.gap > opt.slide_gap || f.angle > opt.slide_max_angle)
-        return finish(AdjustFailure::unreachable,
-                      std::string(name_of(c.part)) + "'s contact is " + std::to_string(off) + " m from its target, " +
-                          std::to_string(f.gap) + " m off its desired distance from the surface, whose normal there is " +
-                          std::to_string(f.angle * 180 / std::numbers::pi) + " degrees from the contact's");
-      out.slid.push_back({c.part, off});
-    }
-  }
-  if (out.minimization.terms.deepest > opt.minimization.cost.penetration_limit + opt.unresolved_depth) {
-    const KeyframeCostTerms& t = out.minimization.terms;
-    const bool allowed = t.deepest_part != BodyPart::table && !t.deepest_against &&
-                         std::ranges::any_of(targets.contacts, [&](const KeyframeContact& c) {
-                           return c.part == t.deepest_part && -c.desired() + opt.unresolved_depth >= t.deepest;
-                         });
-    if (!allowed)
-      return finish(AdjustFailure::unresolved_penetration,
-                    std::string(name_of(t.deepest_part)) + " " + std::to_string(t.deepest) + " m into " +
-                        std::string(t.deepest_against ? name_of(*t.deepest_against) : "the object"));
-  }
+  if (std::optional<detail::Verdict> v =
+          detail::minimized_verdict(robot, object, k, targets, out.minimization.terms, opt, out.slid))
+    return finish(v->failure, std::move(v->detail));
 
   // 7.2
   GraspController controller(robot, object, LevenbergMarquardt(opt.controller_optimizer), opt.controller);
@@ -673,12 +727,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     unsettled = "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s (watched value " +
                 std::to_string(first.unsettled_index) + " at " + std::to_string(first.unsettled_ratio) +
                 " x its tolerance)";
-  std::string strain;  // the servos saturated in the hold but the static check disagrees
-  const auto noting = [&](std::string why) {
-    for (const std::string* n : {&strain, &unsettled})
-      if (!n->empty()) why = *n + "; " + why;
-    return why;
-  };
+  const auto noting = [&](std::string why) { return unsettled.empty() ? why : unsettled + "; " + why; };
   for (;; ++out.contact_iterations) {
     const detail::DemoSample s = controller.sample(world);
     const std::vector<BodyPart> touching = detail::parts_of(s.touching);
@@ -786,29 +835,9 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     force = GraspForce::high;
   }
   out.simulated_seconds = elapsed();
-  if (saturated) {
-    const Eigen::VectorXd tau = grip_static_torques(robot, object, k, controlling, opt.friction);
-    Eigen::Index worst = -1;
-    for (Side sd : both_sides)
-      for (Eigen::Index i : robot.arm_q_indices(sd))
-        if (worst < 0 || std::abs(tau[i]) / robot.efforts()[i] > std::abs(tau[worst]) / robot.efforts()[worst])
-          worst = i;
-    const std::string load = "joint " + robot.link(robot.joint_of_q(worst)).name + " needs " +
-                             std::to_string(std::abs(tau[worst])) + " N m to hold the object, its effort is " +
-                             std::to_string(robot.efforts()[worst]) + " N m";
-    if (std::abs(tau[worst]) > opt.too_heavy_static_share * robot.efforts()[worst])
-      return finish(AdjustFailure::too_heavy, noting(load));
-    strain = "the servos saturated, but " + load;
-  }
-  if (low)
-    return finish(AdjustFailure::on_table, noting("the object's lowest point is " + std::to_string(out.hold_height) +
-                                                  " m above the table after the hold"));
-  std::string names;
-  for (BodyPart p : lost) names += (names.empty() ? "" : ", ") + std::string(name_of(p));
-  return finish(!unsettled.empty() && lost.empty() ? AdjustFailure::controller_did_not_settle : AdjustFailure::slipped,
-                noting("after " + std::to_string(opt.hold_iterations) + " holds: moved " +
-                       std::to_string(out.hold_displacement) + " m, turned " + std::to_string(out.hold_rotation) +
-                       " rad" + (names.empty() ? std::string() : ", let go: " + names)));
+  detail::Verdict v = detail::failed_hold_verdict(robot, object, k, controlling, out, saturated, low, lost,
+                                                  !unsettled.empty(), opt);
+  return finish(v.failure, noting(std::move(v.detail)));
 }
 
 /// One trial of a sequence's adjustment at one force level (AdjustOptions::force).
