@@ -95,6 +95,23 @@ TEST_CASE(
   CHECK(w.trials.size() == 1);
 }
 
+TEST_CASE("adjust_sequence: a sequence whose hands never grasp runs no high trial, only low with the wrap and without") {
+  const RobotModel& robot = test::humanoid();
+  const PlacedObject object = place_on_table(palm_side().object);
+  GraspSequence flat = palm_side();
+  for (Keyframe& k : flat.keyframes)
+    for (HandState& h : k.hands) h.grasping = false;
+  AdjustOptions o = quick_options();
+  archetype::ToyWorld world(0);
+  const SequenceAdjustment a = adjust_sequence(world, robot, object, flat, o);
+  CHECK(a.failure == AdjustFailure::contacts_not_made);
+  REQUIRE(a.trials.size() == 2);
+  CHECK(a.trials[0].force == GraspForce::low);
+  CHECK(a.trials[0].wrapped);
+  CHECK(a.trials[1].force == GraspForce::low);
+  CHECK_FALSE(a.trials[1].wrapped);
+}
+
 TEST_CASE("adjust_sequence: a failure no force changes runs one trial") {
   CHECK_FALSE(detail::force_may_help(AdjustFailure::unreachable));
   CHECK_FALSE(detail::force_may_help(AdjustFailure::unresolved_penetration));

@@ -279,3 +279,36 @@ TEST_CASE(
 }
 
 }  // namespace simbody_robot_world_snapshot_test
+
+namespace simbody_robot_world_snapshot_test {
+
+TEST_CASE("RobotWorld reset: a run after a reset repeats a fresh world's run bit for bit, whatever ran before") {
+  const RobotModel& robot = test::humanoid();
+  test::PalmGraspScenario s(robot);
+  REQUIRE(s.planned());
+  Eigen::VectorXd q0 = robot.neutral_configuration();
+  robot.set_arm(kSide, s.grasp_pose().angles, q0);
+  robot.set_hand(kSide, robot.preshape(kSide, Preshape::c_shape).open, q0);
+  const auto grasp = [&](simbody::RobotWorld& w) {
+    w.reset(q0, s.object().X_WO());
+    w.command_hand(kSide, {Preshape::c_shape, true, GraspForce::low});
+    return run(w, 0.8);
+  };
+  test::PalmGraspScenario other(robot);  // the same world, built the same way, nothing run in it
+  simbody::RobotWorld& fresh = other.world();
+  const Outcome first = grasp(fresh);
+  // the same world after a grasp at high force that ran on for 1.5 s, the object held and lifted
+  simbody::RobotWorld& w = s.world();
+  w.reset(q0, s.object().X_WO());
+  w.command_hand(kSide, {Preshape::c_shape, true, GraspForce::high});
+  Eigen::VectorXd q_up = q0;
+  q_up.head(7).array() += 0.1;
+  w.move_joints_to(q_up, 1.0);
+  w.step_to(1.5);
+  const Outcome after_history = grasp(w);
+  CHECK(identical(after_history, first));
+  const Outcome again = grasp(fresh);
+  CHECK(identical(again, first));
+}
+
+}  // namespace simbody_robot_world_snapshot_test

@@ -937,7 +937,8 @@ SequenceAdjustment adjust_sequence_trial(W& world, const RobotModel& robot, cons
 
 /// Adjusts every keyframe of a mapped sequence in turn (file comment), in the trials of
 /// AdjustOptions::force: by default the whole sequence at low force and, when that failed in the
-/// simulation (detail::force_may_help), again at high, as execution's two trials (9.3); then, when
+/// simulation (detail::force_may_help), again at high, as execution's two trials (9.3), unless no
+/// hand of the sequence ever grasps (the force level then changes nothing); then, when
 /// AdjustOptions::unwrapped_trial, at the last level without the wrap.
 template <World W>
 SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const PlacedObject& object,
@@ -948,6 +949,12 @@ SequenceAdjustment adjust_sequence(W& world, const RobotModel& robot, const Plac
   };
   std::vector<Level> levels{{GraspForce::low, true}, {GraspForce::high, true}};
   if (opt.force) levels = {{*opt.force, true}};
+  // a sequence whose hands never grasp (the two-hand carton's flat palms) has no force to raise:
+  // its high trial would repeat the low one step for step
+  const bool grasps = std::ranges::any_of(mapped.keyframes, [](const Keyframe& k) {
+    return std::ranges::any_of(k.hands, [](const HandState& h) { return h.grasping; });
+  });
+  if (!grasps) levels.resize(1);
   if (opt.wrap_seconds <= 0)
     for (Level& l : levels) l.wrap = false;
   else if (opt.unwrapped_trial)

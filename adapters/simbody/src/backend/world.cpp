@@ -133,6 +133,10 @@ struct SimulationBackend::Impl {
   /// Tells this world's snapshots from another's (a State fits only the system it was made by).
   std::uint64_t serial = next_serial();
   std::unique_ptr<detail::CPodesStepper> stepper;
+  /// The system's state as realized to Model stage, before any switch or step: reset starts from
+  /// it, so that no discrete variable of an earlier run (the analytic contact's friction anchors)
+  /// reaches the run after a reset
+  State model_state;
   /// ContactModel::analytic: the contact element (owned by the force subsystem); null for mesh.
   const detail::AnalyticContact* analytic = nullptr;
   long restarts = 0;
@@ -487,6 +491,7 @@ struct SimulationBackend::Impl {
     owners.assign(tracker.getNumSurfaces(), SurfaceOwner{});
     for (const Added& a : added) owners[tracker.getContactSurfaceIndex(a.body, a.ordinal)] = a.owner;
     system.realizeModel(s);
+    model_state = s;
     table_body.lockAt(s, settings.table ? 0.0 : kTableAway);
     if (!settings.gravity) gravity.disable(s);
 
@@ -823,6 +828,10 @@ void SimulationBackend::reset(const Eigen::VectorXd& q, const Pose& X_WO) {
                                 std::to_string(impl_->num_q) + " revolute joints");
   Impl& w = *impl_;
   w.restart([&](State& s) {
+    // a fresh world's state, the switches as set (a reset leaves no trace of what ran before)
+    s = w.model_state;
+    w.table_body.lockAt(s, w.settings.table ? 0.0 : kTableAway);
+    if (!w.settings.gravity) w.gravity.disable(s);
     s.setTime(0);
     for (int i = 0; i < num_links(); ++i)
       if (w.q_of_link[i] >= 0) w.links[i].setOneQ(s, MobilizerQIndex(0), q[w.q_of_link[i]]);
