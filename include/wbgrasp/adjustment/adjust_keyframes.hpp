@@ -250,6 +250,10 @@ struct AdjustOptions {
   /// differences with 300 never converged: see optimization/levenberg_marquardt.hpp)
   LevenbergMarquardtSettings controller_optimizer{};
   double settle_timeout = 8.0;  ///< s of simulated time a drive may take to settle
+  /// A first drive that has not settled while robot parts touch the object drives on, at most this
+  /// many times more, settle_timeout each (ours: the precision-top spool, knocked about by its
+  /// lift, was caught and rising at 8 s and settled by 16 s)
+  int settle_extensions = 1;
   int contact_iterations = 4;   ///< 7.2.2's loop
   /// drives from the previous keyframe's held grasp run again after the first loses the object
   /// (deepened, at high force; adjust_keyframe)
@@ -714,6 +718,11 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     iteration = retry;
     first = controller.drive(world, k, opt.settle_timeout, force);
   }
+  int drives = 1;
+  for (; drives <= opt.settle_extensions && !first.settled && !first.dropped &&
+         detail::any_robot_part(first.last.touching);
+       ++drives)
+    first = controller.drive(world, k, opt.settle_timeout, force);
   if (first.dropped) {
     out.simulated_seconds = elapsed();
     return finish(AdjustFailure::slipped, "the first drive let go of the object: no robot part touched it for " +
@@ -724,7 +733,7 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   // finds the object moving, and a more specific failure otherwise says so in its detail
   std::string unsettled;
   if (!first.settled)
-    unsettled = "the first drive did not settle in " + std::to_string(opt.settle_timeout) + " s (watched value " +
+    unsettled = "the first drive did not settle in " + std::to_string(drives * opt.settle_timeout) + " s (watched value " +
                 std::to_string(first.unsettled_index) + " at " + std::to_string(first.unsettled_ratio) +
                 " x its tolerance)";
   const auto noting = [&](std::string why) { return unsettled.empty() ? why : unsettled + "; " + why; };
