@@ -95,7 +95,8 @@ TEST_CASE(
   CHECK(w.trials.size() == 1);
 }
 
-TEST_CASE("adjust_sequence: a sequence whose hands never grasp runs no high trial, only low with the wrap and without") {
+TEST_CASE(
+    "adjust_sequence: a sequence whose hands never grasp runs no high trial, only low with the wrap and without") {
   const RobotModel& robot = test::humanoid();
   const PlacedObject object = place_on_table(palm_side().object);
   GraspSequence flat = palm_side();

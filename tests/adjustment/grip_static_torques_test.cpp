@@ -86,7 +86,8 @@ TEST_CASE("grip_static_torques: a palm on a vertical face adds the squeeze W / f
   CHECK((tau - tau_weight - squeeze).cwiseAbs().maxCoeff() < 1e-5);
 }
 
-TEST_CASE("grip_static_torques: a palm under the object squeezes nothing; a palm on its top presses with the whole share") {
+TEST_CASE(
+    "grip_static_torques: a palm under the object squeezes nothing; a palm on its top presses with the whole share") {
   const RobotModel& robot = test::humanoid();
   const std::vector<BodyPart> hand{BodyPart::left_hand};
   const Scene under = scene(Vec3<double>(0, 0, -1));
@@ -116,14 +117,14 @@ TEST_CASE("grip_static_torques: two palms share the weight, each its half at its
   c.n_O = s.k.X_WO.R.transpose() * Vec3<double>(1, 0, 0);
   s.k.contacts.push_back(c);
   const std::vector<BodyPart> hands{BodyPart::left_hand, BodyPart::right_hand};
-  const std::vector<GravityLoad> halves{{l, s.at_W, 1.0, Vec3<double>::Zero()}, {r, at_right, 1.0, Vec3<double>::Zero()}};
+  const std::vector<GravityLoad> halves{{l, s.at_W, 1.0, Vec3<double>::Zero()},
+                                        {r, at_right, 1.0, Vec3<double>::Zero()}};
   const Eigen::VectorXd tau_halves = gravity_torques(robot, s.k.q, halves);
   CHECK((grip_static_torques(robot, s.object, s.k, hands, 1e12) - tau_halves).cwiseAbs().maxCoeff() < 1e-6);
   // each palm presses with (W / 2) / friction against its face's normal
   const double S = 1.0 * 9.81 / 0.75;
-  const Eigen::VectorXd squeeze =
-      jacobian_transpose_times(robot, s.k.q, l, s.at_W, S * Vec3<double>(-1, 0, 0)) +
-      jacobian_transpose_times(robot, s.k.q, r, at_right, S * Vec3<double>(1, 0, 0));
+  const Eigen::VectorXd squeeze = jacobian_transpose_times(robot, s.k.q, l, s.at_W, S * Vec3<double>(-1, 0, 0)) +
+                                  jacobian_transpose_times(robot, s.k.q, r, at_right, S * Vec3<double>(1, 0, 0));
   CHECK((grip_static_torques(robot, s.object, s.k, hands, 0.75) - tau_halves - squeeze).cwiseAbs().maxCoeff() < 1e-5);
 }
 

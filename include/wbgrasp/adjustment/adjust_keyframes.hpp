@@ -254,7 +254,7 @@ struct AdjustOptions {
   /// many times more, settle_timeout each (ours: the precision-top spool, knocked about by its
   /// lift, was caught and rising at 8 s and settled by 16 s)
   int settle_extensions = 1;
-  int contact_iterations = 4;   ///< 7.2.2's loop
+  int contact_iterations = 4;  ///< 7.2.2's loop
   /// drives from the previous keyframe's held grasp run again after the first loses the object
   /// (deepened, at high force; adjust_keyframe)
   int drive_retries = 1;
@@ -285,9 +285,9 @@ struct AdjustOptions {
   /// the contact's (ours: the two-hand carton's palms map to 90 % of a deep box's half-depth, past
   /// where the arms reach, and the minimisation brings them to the same faces nearer the robot;
   /// 7.2 then re-records the settled grip)
-  double slide_gap = 0.03;                                 ///< m
+  double slide_gap = 0.03;                               ///< m
   double slide_max_angle = 30 * std::numbers::pi / 180;  ///< rad
-  double unresolved_depth = 0.005;  ///< m beyond a collision's allowance
+  double unresolved_depth = 0.005;                       ///< m beyond a collision's allowance
   /// The sequence's first touch is taken with its object at rest (at_rest_at_first_touch,
   /// demonstration/first_touch.hpp) when its recorded pose is farther than this from the start
   /// (over-shoulder's club had moved 30 mm and turned 93 degrees, under-arm's sign 83 mm and 49
@@ -402,8 +402,7 @@ struct FaceSlide {
 [[nodiscard]] inline FaceSlide face_slide(const PlacedObject& object, const RigidTransform<double>& X_WO,
                                           const KeyframeContact& c, const Vec3<double>& p_P) {
   const NearestPoint<double> np = nearest_point(object.model, X_WO * object.X_MO.inverse(), p_P);
-  return {std::abs(np.signed_distance - c.desired()),
-          std::acos(std::clamp(np.normal.dot(X_WO.R * c.n_O), -1.0, 1.0))};
+  return {std::abs(np.signed_distance - c.desired()), std::acos(std::clamp(np.normal.dot(X_WO.R * c.n_O), -1.0, 1.0))};
 }
 
 namespace detail {
@@ -536,7 +535,8 @@ struct Verdict {
     if (f.gap > opt.slide_gap || f.angle > opt.slide_max_angle)
       return Verdict{AdjustFailure::unreachable,
                      std::string(name_of(c.part)) + "'s contact is " + std::to_string(off) + " m from its target, " +
-                         std::to_string(f.gap) + " m off its desired distance from the surface, whose normal there is " +
+                         std::to_string(f.gap) +
+                         " m off its desired distance from the surface, whose normal there is " +
                          std::to_string(f.angle * 180 / std::numbers::pi) + " degrees from the contact's"};
     slid.push_back({c.part, off});
   }
@@ -579,8 +579,8 @@ struct Verdict {
     strain = "the servos saturated, but " + load + "; ";
   }
   if (low)
-    return {AdjustFailure::on_table,
-            strain + "the object's lowest point is " + std::to_string(a.hold_height) + " m above the table after the hold"};
+    return {AdjustFailure::on_table, strain + "the object's lowest point is " + std::to_string(a.hold_height) +
+                                         " m above the table after the hold"};
   std::string names;
   for (BodyPart p : lost) names += (names.empty() ? "" : ", ") + std::string(name_of(p));
   return {unsettled && lost.empty() ? AdjustFailure::controller_did_not_settle : AdjustFailure::slipped,
@@ -733,9 +733,9 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
   // finds the object moving, and a more specific failure otherwise says so in its detail
   std::string unsettled;
   if (!first.settled)
-    unsettled = "the first drive did not settle in " + std::to_string(drives * opt.settle_timeout) + " s (watched value " +
-                std::to_string(first.unsettled_index) + " at " + std::to_string(first.unsettled_ratio) +
-                " x its tolerance)";
+    unsettled = "the first drive did not settle in " + std::to_string(drives * opt.settle_timeout) +
+                " s (watched value " + std::to_string(first.unsettled_index) + " at " +
+                std::to_string(first.unsettled_ratio) + " x its tolerance)";
   const auto noting = [&](std::string why) { return unsettled.empty() ? why : unsettled + "; " + why; };
   for (;; ++out.contact_iterations) {
     const detail::DemoSample s = controller.sample(world);
@@ -844,8 +844,8 @@ KeyframeAdjustment adjust_keyframe(W& world, const RobotModel& robot, const Plac
     force = GraspForce::high;
   }
   out.simulated_seconds = elapsed();
-  detail::Verdict v = detail::failed_hold_verdict(robot, object, k, controlling, out, saturated, low, lost,
-                                                  !unsettled.empty(), opt);
+  detail::Verdict v =
+      detail::failed_hold_verdict(robot, object, k, controlling, out, saturated, low, lost, !unsettled.empty(), opt);
   return finish(v.failure, noting(std::move(v.detail)));
 }
 
