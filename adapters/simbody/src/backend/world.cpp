@@ -492,8 +492,7 @@ struct SimulationBackend::Impl {
     for (const Added& a : added) owners[tracker.getContactSurfaceIndex(a.body, a.ordinal)] = a.owner;
     system.realizeModel(s);
     model_state = s;
-    table_body.lockAt(s, settings.table ? 0.0 : kTableAway);
-    if (!settings.gravity) gravity.disable(s);
+    apply_switches(s);
 
     detail::CPodesStepper::Settings cs;
     cs.accuracy = settings.accuracy;
@@ -506,6 +505,12 @@ struct SimulationBackend::Impl {
     // (realized already); a step past the report time is interpolated back to it first
     stepper = std::make_unique<detail::CPodesStepper>(system, cs);
     stepper->initialize(s);
+  }
+
+  /// The table's and gravity's switches as set, into a state at Model stage.
+  void apply_switches(State& s) {
+    table_body.lockAt(s, settings.table ? 0.0 : kTableAway);
+    if (!settings.gravity) gravity.disable(s);
   }
 
   void build() {
@@ -830,8 +835,7 @@ void SimulationBackend::reset(const Eigen::VectorXd& q, const Pose& X_WO) {
   w.restart([&](State& s) {
     // a fresh world's state, the switches as set (a reset leaves no trace of what ran before)
     s = w.model_state;
-    w.table_body.lockAt(s, w.settings.table ? 0.0 : kTableAway);
-    if (!w.settings.gravity) w.gravity.disable(s);
+    w.apply_switches(s);
     s.setTime(0);
     for (int i = 0; i < num_links(); ++i)
       if (w.q_of_link[i] >= 0) w.links[i].setOneQ(s, MobilizerQIndex(0), q[w.q_of_link[i]]);
